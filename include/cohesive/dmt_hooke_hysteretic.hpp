@@ -1,0 +1,265 @@
+// cohesive/dmt_hooke_hysteretic.hpp: the hysteretic Hookean-DMT normal law (seed SI 2, SI Eq. 2).
+//
+// Three lines in the (δ, N) plane, N > 0 repulsive (docs/conventions.md):
+//   loading               N = k_n δ
+//   unloading/reloading   N = k'_n (δ − δ_0),   k'_n > k_n
+//   adhesive              N = k_n δ − N_c
+// The elastic force is the unloading/reloading line clipped between the other two,
+//   N_el = clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ),
+// and the history δ_0 moves only when a bound is active, so that the force stays continuous:
+//   on the loading line   δ_0 = (1 − k_n/k'_n) δ            (δ is the new δ_max)
+//   on the adhesive line  δ_0 = (1 − k_n/k'_n) δ + N_c/k'_n (δ is the new δ_min)
+// which are the seed's two δ_eq expressions (SI 2). Fresh contact: δ_0 = 0, on the loading
+// line. At δ ≤ 0 the contact is lost: force 0, history erased. Viscous damping m_eff γ_n δ̇ on top.
+//
+// SI Eq. 2 as printed cannot be read literally: its middle case asks for
+// −k_n δ > −k'_n (δ − δ_eq) > −k_n δ + N_c, which needs N_c < 0. The SI's own text (the path
+// A…J, "unloading continues along CFG before reaching δ_min", its δ_eq and δ_min formulas)
+// fixes the law as the clip above; this header implements that.
+//
+// Closed forms (derived in ../docs/models.md, checked in tests/):
+//   unloading from δ_max meets the adhesive line at δ_min = δ_max − N_c/(k'_n − k_n) (SI 2);
+//   reloading from δ_min meets the loading line at δ_min + N_c/(k'_n − k_n) (SI 2);
+//   pull-off force after loading to δ_max: min((k'_n − k_n) δ_max, N_c) (SI 2, point C);
+//   rest point on the adhesive line δ = N_c/k_n, separation work from it N_c²/(2 k_n);
+//   Q = sqrt(k_n/m)/γ_n by analogy with the Hookean-JKR law (SI 7), m one particle's mass.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "config.hpp"
+#include "errors.hpp"
+#include "material.hpp"
+#include "math.hpp"
+
+namespace cohesive {
+
+/// Which of the three lines of SI 2 the elastic force lies on.
+enum class hysteretic_branch { loading, unloading, adhesive };
+
+template <class Scalar = double>
+class dmt_hooke_hysteretic {
+ public:
+  using scalar_type = Scalar;
+
+  struct params {
+    Scalar loading_stiffness;     ///< k_n [force/length], > 0
+    Scalar unloading_stiffness;   ///< k'_n [force/length], > k_n
+    Scalar adhesion;              ///< N_c [force], >= 0
+    Scalar damping = Scalar(0);   ///< γ_n [1/time], >= 0
+  };
+  using params_type = params;
+
+  /// Per-contact state, owned by the caller: δ_0, the overlap where the present
+  /// unloading/reloading line crosses zero force. `{}` is a fresh contact (δ_0 = 0).
+  struct history_type {
+    Scalar unloading_offset = Scalar(0);
+  };
+
+  static parameter_check check(const params& p) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("dmt_hooke_hysteretic", "loading_stiffness",
+                                         p.loading_stiffness),
+         detail::require_positive_finite("dmt_hooke_hysteretic", "unloading_stiffness",
+                                         p.unloading_stiffness),
+         (p.unloading_stiffness > p.loading_stiffness)
+             ? parameter_check{}
+             : parameter_check{"dmt_hooke_hysteretic", "unloading_stiffness",
+                               static_cast<long double>(p.unloading_stiffness),
+                               "must exceed loading_stiffness (k'_n > k_n, SI 2)"},
+         detail::require_nonnegative_finite("dmt_hooke_hysteretic", "adhesion", p.adhesion),
+         detail::require_nonnegative_finite("dmt_hooke_hysteretic", "damping", p.damping)});
+  }
+
+  explicit dmt_hooke_hysteretic(const params& p) : p_(p) {
+    detail::throw_if_invalid(check(p));
+    stiffness_gap_ = p.unloading_stiffness - p.loading_stiffness;
+    offset_slope_ = stiffness_gap_ / p.unloading_stiffness;     // 1 − k_n/k'_n, no cancellation
+    offset_shift_ = p.adhesion / p.unloading_stiffness;         // N_c / k'_n
+  }
+  dmt_hooke_hysteretic(Scalar loading_stiffness, Scalar unloading_stiffness, Scalar adhesion,
+                       Scalar damping = Scalar(0))
+      : dmt_hooke_hysteretic(params{loading_stiffness, unloading_stiffness, adhesion, damping}) {}
+
+  /// γ_n = sqrt(k_n/m)/Q; Q = +∞ gives γ_n = 0.
+  static dmt_hooke_hysteretic from_quality_factor(Scalar loading_stiffness,
+                                                  Scalar unloading_stiffness, Scalar adhesion,
+                                                  Scalar quality_factor, Scalar particle_mass) {
+    detail::throw_if_invalid(detail::first_violation(
+        {detail::require_positive_finite("dmt_hooke_hysteretic", "loading_stiffness",
+                                         loading_stiffness),
+         detail::require_positive("dmt_hooke_hysteretic", "quality_factor", quality_factor),
+         detail::require_positive_finite("dmt_hooke_hysteretic", "particle_mass",
+                                         particle_mass)}));
+    using std::sqrt;
+    return dmt_hooke_hysteretic(loading_stiffness, unloading_stiffness, adhesion,
+                                sqrt(loading_stiffness / particle_mass) / quality_factor);
+  }
+
+  /// The law with the DMT pull-off force N_c = 4πγR_eff (γ per surface, material.hpp).
+  static dmt_hooke_hysteretic from_surface_energy(Scalar loading_stiffness,
+                                                  Scalar unloading_stiffness,
+                                                  Scalar effective_radius,
+                                                  surface_energy<Scalar> energy,
+                                                  Scalar damping = Scalar(0)) {
+    detail::throw_if_invalid(detail::require_positive_finite(
+        "dmt_hooke_hysteretic", "effective_radius", effective_radius));
+    return dmt_hooke_hysteretic(loading_stiffness, unloading_stiffness,
+                                dmt_pull_off_force(effective_radius, energy), damping);
+  }
+
+  // ---- kernels -------------------------------------------------------------------------
+
+  /// Normal force, updating the branch history; δ ≤ 0 (or NaN) returns 0 and resets `h`.
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+                           history_type& h) const noexcept {
+    if (!(overlap > Scalar(0))) {
+      h = history_type{};
+      return Scalar(0);
+    }
+    const Scalar loading = p_.loading_stiffness * overlap;     // k_n δ
+    const Scalar adhesive = loading - p_.adhesion;             // k_n δ − N_c
+    const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
+    // Move δ_0 only where a bound is active (SI 2's two δ_eq expressions); selects, no jumps.
+    const Scalar on_line = offset_slope_ * overlap;
+    h.unloading_offset = unloading >= loading    ? on_line
+                         : unloading <= adhesive ? on_line + offset_shift_
+                                                 : h.unloading_offset;
+    return detail::clamp(unloading, adhesive, loading) + effective_mass * p_.damping * overlap_rate;
+  }
+
+  /// N_el = clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ), without touching the history.
+  COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
+    if (!(overlap > Scalar(0))) return Scalar(0);
+    const Scalar loading = p_.loading_stiffness * overlap;
+    return detail::clamp(p_.unloading_stiffness * (overlap - h.unloading_offset),
+                         loading - p_.adhesion, loading);
+  }
+
+  /// The line the elastic force lies on at δ with history h (before any update).
+  COHESIVE_HD hysteretic_branch branch(Scalar overlap, const history_type& h) const noexcept {
+    const Scalar loading = p_.loading_stiffness * overlap;
+    const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
+    if (unloading >= loading) return hysteretic_branch::loading;
+    if (unloading <= loading - p_.adhesion) return hysteretic_branch::adhesive;
+    return hysteretic_branch::unloading;
+  }
+
+  // ---- parameters ----------------------------------------------------------------------
+
+  const params& parameters() const noexcept { return p_; }
+  COHESIVE_HD Scalar loading_stiffness() const noexcept { return p_.loading_stiffness; }
+  COHESIVE_HD Scalar unloading_stiffness() const noexcept { return p_.unloading_stiffness; }
+  COHESIVE_HD Scalar adhesion() const noexcept { return p_.adhesion; }
+  COHESIVE_HD Scalar damping() const noexcept { return p_.damping; }
+
+  // ---- closed-form analysis ------------------------------------------------------------
+
+  /// δ_min = δ_max − N_c/(k'_n − k_n): where unloading from δ_max reaches the adhesive line
+  /// (SI 2; negative when the contact breaks first, δ_max < N_c/(k'_n − k_n)).
+  Scalar minimum_overlap(Scalar max_overlap) const noexcept {
+    return max_overlap - p_.adhesion / stiffness_gap_;
+  }
+
+  /// δ_max = δ_min + N_c/(k'_n − k_n): where reloading from δ_min reaches the loading line (SI 2).
+  Scalar reloading_overlap(Scalar min_overlap) const noexcept {
+    return min_overlap + p_.adhesion / stiffness_gap_;
+  }
+
+  /// Zero-force overlap of the adhesive line, N_c / k_n: the rest point reached after deep
+  /// loading (δ_max >= N_c k'_n / (k_n (k'_n − k_n))). The law has no unique equilibrium; see
+  /// `equilibrium_overlap(max_overlap)`.
+  Scalar equilibrium_overlap() const noexcept { return p_.adhesion / p_.loading_stiffness; }
+
+  /// Zero-force overlap reached by unloading from δ_max: min((1 − k_n/k'_n) δ_max, N_c/k_n).
+  Scalar equilibrium_overlap(Scalar max_overlap) const noexcept {
+    return detail::min(offset_slope_ * max_overlap, equilibrium_overlap());
+  }
+
+  /// The largest tensile force over all histories, as a positive number: N_c.
+  Scalar pull_off_force() const noexcept { return p_.adhesion; }
+
+  /// Largest tension when unloading from δ_max: min((k'_n − k_n) δ_max, N_c) (SI 2).
+  Scalar pull_off_force(Scalar max_overlap) const noexcept {
+    return detail::min(stiffness_gap_ * detail::max(max_overlap, Scalar(0)), p_.adhesion);
+  }
+
+  /// The overlap at which the tension is largest: 0 (the limit δ → 0+).
+  Scalar pull_off_overlap() const noexcept { return Scalar(0); }
+
+  /// Work needed to pull the pair quasi-statically from δ to 0 along the branches the history
+  /// prescribes: −∫_0^δ N_el ds, down the present unloading line to the adhesive line (at s_a),
+  /// then down the adhesive line. Negative when the elastic energy stored exceeds the adhesion.
+  Scalar separation_work(Scalar overlap, const history_type& h = {}) const noexcept {
+    if (!(overlap > Scalar(0))) return Scalar(0);
+    history_type at = h;
+    (void)force(overlap, Scalar(0), Scalar(0), at);  // δ_0 as the kernel would leave it here
+    const Scalar k = p_.loading_stiffness, kp = p_.unloading_stiffness, d0 = at.unloading_offset;
+    const Scalar sa = detail::clamp((kp * d0 - p_.adhesion) / stiffness_gap_, Scalar(0), overlap);
+    const Scalar released = kp * (overlap - sa) * ((overlap + sa) / Scalar(2) - d0) +
+                            sa * (k * sa / Scalar(2) - p_.adhesion);
+    return -released;
+  }
+
+  /// Work to separate a pair resting at N_c/k_n on the adhesive line: N_c² / (2 k_n).
+  Scalar well_depth() const noexcept {
+    return p_.adhesion * p_.adhesion / (Scalar(2) * p_.loading_stiffness);
+  }
+
+  /// Small oscillations of a pair at rest: a damped pair comes to rest on an unloading/reloading
+  /// line, where the law is linear with slope k'_n: ω = sqrt(k'_n/m_eff) = sqrt(2 k'_n / m).
+  Scalar linearised_frequency(Scalar particle_mass) const noexcept {
+    using std::sqrt;
+    return sqrt(Scalar(2) * p_.unloading_stiffness / particle_mass);
+  }
+
+  /// Q = sqrt(k_n/m)/γ_n (SI 7's convention, by analogy with the Hookean-JKR law); +∞ undamped.
+  Scalar quality_factor(Scalar particle_mass) const noexcept {
+    if (!(p_.damping > Scalar(0))) return std::numeric_limits<Scalar>::infinity();
+    using std::sqrt;
+    return sqrt(p_.loading_stiffness / particle_mass) / p_.damping;
+  }
+
+  /// The inverse of `quality_factor`: γ_n = sqrt(k_n/m)/Q.
+  Scalar damping_for_quality_factor(Scalar quality_factor, Scalar particle_mass) const noexcept {
+    using std::sqrt;
+    return sqrt(p_.loading_stiffness / particle_mass) / quality_factor;
+  }
+
+  /// Restitution for N_c → 0, where the law is the loading line alone (purely elastic) plus the
+  /// dashpot: exp(−π/sqrt(8Q² − 1)); 0 when overdamped.
+  Scalar restitution_without_adhesion(Scalar particle_mass) const noexcept {
+    return detail::linear_restitution(p_.loading_stiffness, particle_mass / Scalar(2), p_.damping);
+  }
+
+  /// Contact duration for N_c → 0: π / sqrt(2 k_n/m − γ_n²/4); +∞ when overdamped.
+  Scalar contact_time(Scalar particle_mass, Scalar /*impact_velocity*/ = Scalar(0)) const noexcept {
+    return detail::linear_contact_time(p_.loading_stiffness, particle_mass / Scalar(2), p_.damping);
+  }
+
+  /// Largest overlap of an undamped collision at speed v: v sqrt(m_eff/k_n) (the loading line
+  /// carries no adhesion).
+  Scalar max_overlap(Scalar particle_mass, Scalar impact_velocity) const noexcept {
+    using std::sqrt;
+    return impact_velocity * sqrt(particle_mass / (Scalar(2) * p_.loading_stiffness));
+  }
+
+  /// Largest stiffness the law presents: k'_n.
+  Scalar max_stiffness() const noexcept { return p_.unloading_stiffness; }
+
+  /// Explicit time step: dt = min(t_el/50, 0.1/γ_n), t_el = π sqrt(m_eff/k'_n) (docs/models.md).
+  Scalar recommended_time_step(Scalar particle_mass,
+                               Scalar /*characteristic_velocity*/ = Scalar(0)) const noexcept {
+    return detail::explicit_time_step(p_.unloading_stiffness, particle_mass / Scalar(2),
+                                      p_.damping);
+  }
+
+ private:
+  params p_;
+  Scalar stiffness_gap_;  // k'_n − k_n
+  Scalar offset_slope_;   // 1 − k_n/k'_n
+  Scalar offset_shift_;   // N_c / k'_n
+};
+
+}  // namespace cohesive

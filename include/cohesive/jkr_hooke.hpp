@@ -1,0 +1,201 @@
+// cohesive/jkr_hooke.hpp: the Hookean-JKR normal law of Mandal, Nicolas & Pouliquen (main text).
+//
+//   N(δ, δ̇) = k_n δ − sqrt(4 N_c k_n δ) + m_eff γ_n δ̇     for δ > 0,   N = 0 for δ ≤ 0.
+//
+// Signs and units (docs/conventions.md): δ = R_i + R_j − |x_i − x_j| > 0 in contact; δ̇ = dδ/dt
+// > 0 while approaching; N > 0 is repulsive, adhesion makes it negative. (The seed's Eq. 2
+// writes forces with the opposite sign.) Units are the caller's.
+//
+// Closed forms (derived in ../docs/models.md, checked numerically in tests/):
+//   pull-off force   N_c (largest tension), at δ = N_c / k_n
+//   equilibrium      δ_eq = 4 N_c / k_n                         (N_el(δ_eq) = 0)
+//   potential        U(δ) = ½ k_n δ² − (2/3) sqrt(4 N_c k_n) δ^{3/2};  U(δ_eq) = −(2/3) N_c δ_eq
+//   linearised       dN/dδ(δ_eq) = k_n / 2, ω² = (k_n/2)/m_eff = k_n/m
+//   quality factor   Q = sqrt(k_n/m) / γ_n, m the mass of ONE of two identical particles
+//                    (m_eff = m/2), as the paper and SI Eq. 6 write it
+//   N_c → 0          linear spring–dashpot: ω_0² = k_n/m_eff = 2 k_n/m,
+//                    e = exp(−π / sqrt(8 Q² − 1)), overdamped for Q ≤ 1/(2√2)
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "config.hpp"
+#include "errors.hpp"
+#include "material.hpp"
+#include "math.hpp"
+
+namespace cohesive {
+
+template <class Scalar = double>
+class jkr_hooke {
+ public:
+  using scalar_type = Scalar;
+
+  /// The law's parameters, in the contract order.
+  struct params {
+    Scalar stiffness;             ///< k_n [force/length], > 0
+    Scalar adhesion;              ///< N_c [force], >= 0: the pull-off force
+    Scalar damping = Scalar(0);   ///< γ_n [1/time], >= 0: viscous force m_eff γ_n δ̇
+  };
+  using params_type = params;
+
+  /// Stateless: the empty history (kept so generic hosts can treat every law alike).
+  struct history_type {};
+
+  /// Validation without exceptions: empty when `p` is valid.
+  static parameter_check check(const params& p) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("jkr_hooke", "stiffness", p.stiffness),
+         detail::require_nonnegative_finite("jkr_hooke", "adhesion", p.adhesion),
+         detail::require_nonnegative_finite("jkr_hooke", "damping", p.damping)});
+  }
+
+  explicit jkr_hooke(const params& p) : p_(p) {
+    detail::throw_if_invalid(check(p));
+    using std::sqrt;
+    root_ = Scalar(2) * sqrt(p.adhesion) * sqrt(p.stiffness);  // sqrt(4 N_c k_n) without overflow
+  }
+  jkr_hooke(Scalar stiffness, Scalar adhesion, Scalar damping = Scalar(0))
+      : jkr_hooke(params{stiffness, adhesion, damping}) {}
+
+  /// The law whose quality factor is Q for two particles of mass m each: γ_n = sqrt(k_n/m)/Q.
+  /// Q = +∞ gives γ_n = 0.
+  static jkr_hooke from_quality_factor(Scalar stiffness, Scalar adhesion, Scalar quality_factor,
+                                       Scalar particle_mass) {
+    detail::throw_if_invalid(detail::first_violation(
+        {detail::require_positive_finite("jkr_hooke", "stiffness", stiffness),
+         detail::require_positive("jkr_hooke", "quality_factor", quality_factor),
+         detail::require_positive_finite("jkr_hooke", "particle_mass", particle_mass)}));
+    using std::sqrt;
+    return jkr_hooke(stiffness, adhesion, sqrt(stiffness / particle_mass) / quality_factor);
+  }
+
+  /// The law with its pull-off force set by JKR theory, N_c = 3πγR_eff (γ per surface; see
+  /// material.hpp), for a stiffness k_n chosen by the caller (the Hookean-JKR law has no
+  /// material stiffness of its own).
+  static jkr_hooke from_surface_energy(Scalar stiffness, Scalar effective_radius,
+                                       surface_energy<Scalar> energy, Scalar damping = Scalar(0)) {
+    detail::throw_if_invalid(
+        detail::require_positive_finite("jkr_hooke", "effective_radius", effective_radius));
+    return jkr_hooke(stiffness, jkr_pull_off_force(effective_radius, energy), damping);
+  }
+
+  // ---- kernels -------------------------------------------------------------------------
+
+  /// Normal force N(δ, δ̇) > 0 repulsive; 0 for δ ≤ 0 (or NaN δ). `h` is unused (stateless).
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+                           history_type& /*h*/) const noexcept {
+    return force(overlap, overlap_rate, effective_mass);
+  }
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate,
+                           Scalar effective_mass) const noexcept {
+    if (!(overlap > Scalar(0))) return Scalar(0);
+    return elastic_force(overlap) + effective_mass * p_.damping * overlap_rate;
+  }
+
+  /// N_el(δ) = sqrt(δ) (k_n sqrt(δ) − sqrt(4 N_c k_n)), the factored form of k_n δ − sqrt(4 N_c
+  /// k_n δ) (one square root, no overflow of the product); 0 for δ ≤ 0.
+  COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {
+    if (!(overlap > Scalar(0))) return Scalar(0);
+    using std::sqrt;
+    const Scalar s = sqrt(overlap);
+    return s * (p_.stiffness * s - root_);
+  }
+
+  // ---- parameters ----------------------------------------------------------------------
+
+  const params& parameters() const noexcept { return p_; }
+  COHESIVE_HD Scalar stiffness() const noexcept { return p_.stiffness; }
+  COHESIVE_HD Scalar adhesion() const noexcept { return p_.adhesion; }
+  COHESIVE_HD Scalar damping() const noexcept { return p_.damping; }
+
+  // ---- closed-form analysis ------------------------------------------------------------
+
+  /// δ_eq = 4 N_c / k_n: the overlap where the elastic force vanishes (a pair at rest).
+  Scalar equilibrium_overlap() const noexcept { return Scalar(4) * p_.adhesion / p_.stiffness; }
+
+  /// The largest tensile force, as a positive number: N_c.
+  Scalar pull_off_force() const noexcept { return p_.adhesion; }
+
+  /// The overlap at which the tension is largest: N_c / k_n.
+  Scalar pull_off_overlap() const noexcept { return p_.adhesion / p_.stiffness; }
+
+  /// Work needed to pull the pair from overlap δ to δ = 0 quasi-statically: −∫_0^δ N_el = −U(δ).
+  Scalar separation_work(Scalar overlap, const history_type& = {}) const noexcept {
+    if (!(overlap > Scalar(0))) return Scalar(0);
+    using std::sqrt;
+    const Scalar s = sqrt(overlap);
+    return overlap * s * (Scalar(2) / Scalar(3) * root_ - Scalar(1) / Scalar(2) * p_.stiffness * s);
+  }
+
+  /// Depth of the energy well, U(0) − U(δ_eq) = (2/3) N_c δ_eq = (8/3) N_c² / k_n.
+  Scalar well_depth() const noexcept {
+    return Scalar(2) / Scalar(3) * p_.adhesion * equilibrium_overlap();
+  }
+
+  /// Angular frequency of small oscillations about δ_eq for two particles of mass m each:
+  /// ω = sqrt((k_n/2) / (m/2)) = sqrt(k_n / m).
+  Scalar linearised_frequency(Scalar particle_mass) const noexcept {
+    using std::sqrt;
+    return sqrt(p_.stiffness / particle_mass);
+  }
+
+  /// Q = sqrt(k_n/m) / γ_n (main text); +∞ without damping.
+  Scalar quality_factor(Scalar particle_mass) const noexcept {
+    if (!(p_.damping > Scalar(0))) return std::numeric_limits<Scalar>::infinity();
+    return linearised_frequency(particle_mass) / p_.damping;
+  }
+
+  /// The inverse of `quality_factor`: γ_n = sqrt(k_n/m) / Q for this stiffness.
+  Scalar damping_for_quality_factor(Scalar quality_factor, Scalar particle_mass) const noexcept {
+    return linearised_frequency(particle_mass) / quality_factor;
+  }
+
+  /// Restitution in the limit N_c → 0 (a linear spring–dashpot on m_eff = m/2), separation at
+  /// δ = 0: exp(−π/sqrt(8Q² − 1)); 0 when overdamped (Q ≤ 1/(2√2)).
+  Scalar restitution_without_adhesion(Scalar particle_mass) const noexcept {
+    return detail::linear_restitution(p_.stiffness, particle_mass / Scalar(2), p_.damping);
+  }
+
+  /// Contact duration in the limit N_c → 0: π / sqrt(2 k_n/m − γ_n²/4); +∞ when overdamped.
+  /// The impact velocity does not enter (linear law); it is accepted for a uniform interface.
+  Scalar contact_time(Scalar particle_mass, Scalar /*impact_velocity*/ = Scalar(0)) const noexcept {
+    return detail::linear_contact_time(p_.stiffness, particle_mass / Scalar(2), p_.damping);
+  }
+
+  /// Largest overlap of an undamped collision at impact speed v (exact for γ_n = 0, an upper
+  /// bound otherwise): the root of ½ m_eff v² = U(δ) beyond the well, by Newton from above.
+  Scalar max_overlap(Scalar particle_mass, Scalar impact_velocity) const noexcept {
+    using std::sqrt;
+    const Scalar kinetic = particle_mass * impact_velocity * impact_velocity / Scalar(4);
+    const Scalar k = p_.stiffness;
+    // g(s) = ½ k s⁴ − (2/3) root s³ − E, s = sqrt(δ); convex beyond its minimum, start above.
+    Scalar s = Scalar(4) / Scalar(3) * root_ / k + sqrt(sqrt(Scalar(2) * kinetic / k));
+    for (int it = 0; it < 100; ++it) {
+      const Scalar g = s * s * s * (k * s / Scalar(2) - Scalar(2) / Scalar(3) * root_) - kinetic;
+      const Scalar dg = s * s * (Scalar(2) * k * s - Scalar(2) * root_);
+      if (!(dg > Scalar(0))) break;
+      const Scalar step = g / dg;
+      s -= step;
+      if (!(std::fabs(step) > std::numeric_limits<Scalar>::epsilon() * s)) break;
+    }
+    return s * s;
+  }
+
+  /// Largest stiffness the law presents, dN_el/dδ ≤ k_n (reached as δ → ∞).
+  Scalar max_stiffness() const noexcept { return p_.stiffness; }
+
+  /// Explicit time step for velocity Verlet: dt = min(t_el/50, 0.1/γ_n), t_el = π sqrt(m_eff/k_n)
+  /// (docs/models.md). The velocity does not enter (linear law).
+  Scalar recommended_time_step(Scalar particle_mass,
+                               Scalar /*characteristic_velocity*/ = Scalar(0)) const noexcept {
+    return detail::explicit_time_step(p_.stiffness, particle_mass / Scalar(2), p_.damping);
+  }
+
+ private:
+  params p_;
+  Scalar root_;  // sqrt(4 N_c k_n)
+};
+
+}  // namespace cohesive

@@ -1,0 +1,87 @@
+// cohesive/math.hpp: the few numerical helpers every kernel shares.
+//
+// All of them are total, branch-light and usable on a device. `sqrt_nonneg` is the guard
+// against a rounding-negative argument (for instance k(δ − δ_0) evaluated a few ulps below
+// zero); it never returns NaN for a finite argument.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "config.hpp"
+
+namespace cohesive {
+namespace detail {
+
+template <class Scalar>
+COHESIVE_HD constexpr Scalar max(Scalar a, Scalar b) noexcept { return a < b ? b : a; }
+
+template <class Scalar>
+COHESIVE_HD constexpr Scalar min(Scalar a, Scalar b) noexcept { return b < a ? b : a; }
+
+/// x limited to [lo, hi]; the caller guarantees lo <= hi.
+template <class Scalar>
+COHESIVE_HD constexpr Scalar clamp(Scalar x, Scalar lo, Scalar hi) noexcept {
+  return min(max(x, lo), hi);
+}
+
+/// sqrt(max(x, 0)): no NaN from a rounding-negative argument.
+template <class Scalar>
+COHESIVE_HD inline Scalar sqrt_nonneg(Scalar x) noexcept {
+  using std::sqrt;
+  return sqrt(max(x, Scalar(0)));
+}
+
+/// π in the precision of Scalar.
+template <class Scalar>
+COHESIVE_HD constexpr Scalar pi() noexcept {
+  return static_cast<Scalar>(3.141592653589793238462643383279502884L);
+}
+
+/// +∞ in Scalar (host analysis code).
+template <class Scalar>
+constexpr Scalar infinity() noexcept {
+  return std::numeric_limits<Scalar>::infinity();
+}
+
+/// Fraction of the elastic half period used by `recommended_time_step` (see docs/models.md).
+constexpr int steps_per_elastic_half_period = 50;
+/// Largest product γ_rate · dt allowed by `recommended_time_step`.
+constexpr long double max_damping_step = 0.1L;
+
+/// The explicit time-step rule shared by all laws (docs/models.md, "Time step"):
+/// dt = min(t_el / 50, 0.1 / γ_rate), with t_el = π sqrt(m_eff / k_max) the half period of
+/// the stiffest linear spring the law presents and γ_rate the largest velocity-relaxation rate
+/// of its dashpot.
+template <class Scalar>
+inline Scalar explicit_time_step(Scalar k_max, Scalar effective_mass, Scalar damping_rate) noexcept {
+  using std::sqrt;
+  const Scalar t_el = pi<Scalar>() * sqrt(effective_mass / k_max);
+  const Scalar dt_el = t_el / Scalar(steps_per_elastic_half_period);
+  if (!(damping_rate > Scalar(0))) return dt_el;
+  return min(dt_el, static_cast<Scalar>(max_damping_step) / damping_rate);
+}
+
+/// Damped linear oscillator m_eff x'' + m_eff γ x' + k x = 0 started at x = 0 with x' = v > 0:
+/// time until x returns to 0, π / sqrt(k/m_eff − γ²/4); +∞ when critically or over-damped.
+template <class Scalar>
+inline Scalar linear_contact_time(Scalar k, Scalar effective_mass, Scalar damping) noexcept {
+  using std::sqrt;
+  const Scalar omega_d2 = k / effective_mass - damping * damping / Scalar(4);
+  if (!(omega_d2 > Scalar(0))) return infinity<Scalar>();
+  return pi<Scalar>() / sqrt(omega_d2);
+}
+
+/// Restitution of the same oscillator (separation at x = 0): exp(−π ζ / sqrt(1 − ζ²)) with
+/// ζ = γ / (2 sqrt(k/m_eff)); 0 when ζ >= 1 (the pair never separates).
+template <class Scalar>
+inline Scalar linear_restitution(Scalar k, Scalar effective_mass, Scalar damping) noexcept {
+  using std::exp;
+  using std::sqrt;
+  const Scalar zeta = damping / (Scalar(2) * sqrt(k / effective_mass));
+  if (!(zeta < Scalar(1))) return Scalar(0);
+  return exp(-pi<Scalar>() * zeta / sqrt((Scalar(1) - zeta) * (Scalar(1) + zeta)));
+}
+
+}  // namespace detail
+}  // namespace cohesive
