@@ -63,10 +63,8 @@ class dmt_hertz {
         {detail::require_positive_finite("dmt_hertz", "stiffness", stiffness),
          detail::require_positive("dmt_hertz", "quality_factor", quality_factor),
          detail::require_positive_finite("dmt_hertz", "particle_mass", particle_mass),
-         (std::isinf(quality_factor) || adhesion > Scalar(0))
-             ? parameter_check{}
-             : parameter_check{"dmt_hertz", "adhesion", static_cast<long double>(adhesion),
-                               "must be positive for a finite quality_factor"}}));
+         detail::require(std::isinf(quality_factor) || adhesion > Scalar(0), "dmt_hertz",
+                         "adhesion", adhesion, "must be positive for a finite quality_factor")}));
     if (std::isinf(quality_factor)) return dmt_hertz(stiffness, adhesion, Scalar(0));
     return dmt_hertz(stiffness, adhesion,
                      damping_rate(stiffness, adhesion, quality_factor, particle_mass));
@@ -103,6 +101,18 @@ class dmt_hertz {
     using std::sqrt;
     const Scalar s = sqrt(overlap);
     return s * (p_.stiffness * overlap + effective_mass * p_.damping * overlap_rate) - p_.adhesion;
+  }
+
+  /// The same force split into elastic and viscous parts (all zero for δ ≤ 0).
+  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
+                                                     Scalar effective_mass,
+                                                     history_type& /*h*/) const noexcept {
+    if (!(overlap > Scalar(0))) return {Scalar(0), Scalar(0), Scalar(0)};
+    using std::sqrt;
+    const Scalar s = sqrt(overlap);
+    const Scalar el = p_.stiffness * overlap * s - p_.adhesion;
+    const Scalar damp = s * effective_mass * p_.damping * overlap_rate;
+    return {el + damp, el, damp};
   }
 
   /// N_el = k_n δ^{3/2} − N_c; 0 for δ ≤ 0.

@@ -63,11 +63,9 @@ class dmt_hooke_hysteretic {
                                          p.loading_stiffness),
          detail::require_positive_finite("dmt_hooke_hysteretic", "unloading_stiffness",
                                          p.unloading_stiffness),
-         (p.unloading_stiffness > p.loading_stiffness)
-             ? parameter_check{}
-             : parameter_check{"dmt_hooke_hysteretic", "unloading_stiffness",
-                               static_cast<long double>(p.unloading_stiffness),
-                               "must exceed loading_stiffness (k'_n > k_n, SI 2)"},
+         detail::require(p.unloading_stiffness > p.loading_stiffness, "dmt_hooke_hysteretic",
+                         "unloading_stiffness", p.unloading_stiffness,
+                         "must exceed loading_stiffness (k'_n > k_n, SI 2)"),
          detail::require_nonnegative_finite("dmt_hooke_hysteretic", "adhesion", p.adhesion),
          detail::require_nonnegative_finite("dmt_hooke_hysteretic", "damping", p.damping)});
   }
@@ -118,15 +116,30 @@ class dmt_hooke_hysteretic {
       h = history_type{};
       return Scalar(0);
     }
-    const Scalar loading = p_.loading_stiffness * overlap;     // k_n δ
-    const Scalar adhesive = loading - p_.adhesion;             // k_n δ − N_c
-    const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
-    // Move δ_0 only where a bound is active (SI 2's two δ_eq expressions); selects, no jumps.
-    const Scalar on_line = offset_slope_ * overlap;
-    h.unloading_offset = unloading >= loading    ? on_line
-                         : unloading <= adhesive ? on_line + offset_shift_
-                                                 : h.unloading_offset;
-    return detail::clamp(unloading, adhesive, loading) + effective_mass * p_.damping * overlap_rate;
+    return update(overlap, h) + effective_mass * p_.damping * overlap_rate;
+  }
+
+  /// The same force split into elastic and viscous parts, updating `h` likewise.
+  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
+                                                     Scalar effective_mass,
+                                                     history_type& h) const noexcept {
+    if (!(overlap > Scalar(0))) {
+      h = history_type{};
+      return {Scalar(0), Scalar(0), Scalar(0)};
+    }
+    const Scalar el = update(overlap, h);
+    const Scalar damp = effective_mass * p_.damping * overlap_rate;
+    return {el + damp, el, damp};
+  }
+
+  /// Power dissipated by the hysteresis at (δ, δ̇) with the history before the update: moving
+  /// up the loading line locks min(N_c, (k'_n − k_n) δ) δ̇ away for good (the work W to
+  /// separate grows by it; docs/models.md); no other motion dissipates.
+  COHESIVE_HD Scalar hysteresis_power(Scalar overlap, Scalar overlap_rate,
+                                      const history_type& h) const noexcept {
+    if (!(overlap > Scalar(0)) || !(overlap_rate > Scalar(0))) return Scalar(0);
+    if (branch(overlap, h) != hysteretic_branch::loading) return Scalar(0);
+    return detail::min(p_.adhesion, stiffness_gap_ * overlap) * overlap_rate;
   }
 
   /// N_el = clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ), without touching the history.
@@ -256,6 +269,19 @@ class dmt_hooke_hysteretic {
   }
 
  private:
+  // Elastic force on the clipped line, moving δ_0 only where a bound is active (SI 2's two δ_eq
+  // expressions); selects, no jumps. Requires δ > 0.
+  COHESIVE_HD Scalar update(Scalar overlap, history_type& h) const noexcept {
+    const Scalar loading = p_.loading_stiffness * overlap;     // k_n δ
+    const Scalar adhesive = loading - p_.adhesion;             // k_n δ − N_c
+    const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
+    const Scalar on_line = offset_slope_ * overlap;
+    h.unloading_offset = unloading >= loading    ? on_line
+                         : unloading <= adhesive ? on_line + offset_shift_
+                                                 : h.unloading_offset;
+    return detail::clamp(unloading, adhesive, loading);
+  }
+
   params p_;
   Scalar stiffness_gap_;  // k'_n − k_n
   Scalar offset_slope_;   // 1 − k_n/k'_n

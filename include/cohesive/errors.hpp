@@ -78,6 +78,15 @@ parameter_check require_positive(const char* law, const char* field, Scalar v) n
   return {law, field, static_cast<long double>(v), "must be positive (+inf allowed)"};
 }
 
+/// An empty check when `ok`, else the violation. (A function rather than a conditional
+/// expression of two parameter_check prvalues, which crashes nvcc 13's front end.)
+template <class Scalar>
+parameter_check require(bool ok, const char* law, const char* field, Scalar v,
+                        const char* rule) noexcept {
+  if (ok) return {};
+  return {law, field, static_cast<long double>(v), rule};
+}
+
 /// First violation of a list of checks, or an empty check.
 inline parameter_check first_violation(std::initializer_list<parameter_check> checks) noexcept {
   for (const parameter_check& c : checks)

@@ -94,6 +94,16 @@ class jkr_hooke {
     return elastic_force(overlap) + effective_mass * p_.damping * overlap_rate;
   }
 
+  /// The same force split into elastic and viscous parts (all zero for δ ≤ 0).
+  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
+                                                     Scalar effective_mass,
+                                                     history_type& /*h*/) const noexcept {
+    if (!(overlap > Scalar(0))) return {Scalar(0), Scalar(0), Scalar(0)};
+    const Scalar el = elastic_force(overlap);
+    const Scalar damp = effective_mass * p_.damping * overlap_rate;
+    return {el + damp, el, damp};
+  }
+
   /// N_el(δ) = sqrt(δ) (k_n sqrt(δ) − sqrt(4 N_c k_n)), the factored form of k_n δ − sqrt(4 N_c
   /// k_n δ) (one square root, no overflow of the product); 0 for δ ≤ 0.
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {

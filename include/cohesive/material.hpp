@@ -41,12 +41,10 @@ Scalar effective_modulus(Scalar youngs_i, Scalar poisson_i, Scalar youngs_j, Sca
   detail::throw_if_invalid(first_violation(
       {detail::require_positive_finite("effective_modulus", "youngs_i", youngs_i),
        detail::require_positive_finite("effective_modulus", "youngs_j", youngs_j),
-       (poisson_i > Scalar(-1) && poisson_i < Scalar(0.5)) ? parameter_check{}
-           : parameter_check{"effective_modulus", "poisson_i", static_cast<long double>(poisson_i),
-                             "must lie in (-1, 0.5)"},
-       (poisson_j > Scalar(-1) && poisson_j < Scalar(0.5)) ? parameter_check{}
-           : parameter_check{"effective_modulus", "poisson_j", static_cast<long double>(poisson_j),
-                             "must lie in (-1, 0.5)"}}));
+       detail::require(poisson_i > Scalar(-1) && poisson_i < Scalar(0.5), "effective_modulus",
+                       "poisson_i", poisson_i, "must lie in (-1, 0.5)"),
+       detail::require(poisson_j > Scalar(-1) && poisson_j < Scalar(0.5), "effective_modulus",
+                       "poisson_j", poisson_j, "must lie in (-1, 0.5)")}));
   return Scalar(1) / ((Scalar(1) - poisson_i * poisson_i) / youngs_i +
                       (Scalar(1) - poisson_j * poisson_j) / youngs_j);
 }

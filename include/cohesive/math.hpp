@@ -11,6 +11,15 @@
 #include "config.hpp"
 
 namespace cohesive {
+
+/// A normal force split into its parts (all positive = repulsive): total = elastic + damping.
+template <class Scalar>
+struct normal_force_parts {
+  Scalar total;    ///< N, what `force` returns
+  Scalar elastic;  ///< N_el, the rate-independent part (what Coulomb limits are built on)
+  Scalar damping;  ///< the viscous part; damping · δ̇ is the power it dissipates
+};
+
 namespace detail {
 
 template <class Scalar>

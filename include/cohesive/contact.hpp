@@ -1,0 +1,215 @@
+// cohesive/contact.hpp: a whole contact, composed at compile time from its parts.
+//
+//   contact<Normal, Tangential = none, Rolling = none, Twisting = none>
+//
+// evaluates, for a contact_geometry (geometry.hpp) and a time step dt, in this fixed order:
+//   1. the normal law: N = N_el + N_damp (positive repulsive), force N n on i;
+//   2. the tangential part, with the Coulomb base F_n,crit(N_el, N_c) (coulomb.hpp): F_t on i,
+//      torque −a_i n × F_t on i and −a_j n × F_t on j;
+//   3. the rolling part: torque R_eff n × F_r on i and its opposite on j (no force);
+//   4. the twisting part (3D): torque M n on i and −M n on j.
+// The force on j is the opposite of the force on i. δ ≤ 0 returns zeros and resets every part's
+// history. Parts that are `none` cost no bytes in `history_type` (empty-base optimisation: each
+// part's history is a distinct base, empty ones take no room) and no instructions.
+// `evaluate(g, dt, h, power)` also fills the power dissipated by each mechanism this step; the
+// overload without it computes none of that.
+#pragma once
+
+#include <type_traits>
+
+#include "config.hpp"
+#include "geometry.hpp"
+#include "math.hpp"
+
+namespace cohesive {
+
+/// The part a scene does not use.
+struct none {
+  struct history_type {};
+};
+
+/// Force on i and torques on i and j of one contact (the force on j is −force).
+template <class Scalar, int Dim>
+struct contact_result {
+  vector_t<Scalar, Dim> force;
+  angular_t<Scalar, Dim> torque_i;
+  angular_t<Scalar, Dim> torque_j;
+  Scalar normal_force;  ///< N, positive repulsive
+};
+
+/// Power dissipated in one contact during one step, by mechanism (>= 0 up to the time
+/// discretisation; lammps#4666 asked for this).
+template <class Scalar>
+struct power_breakdown {
+  Scalar normal_damping = Scalar(0);  ///< N_damp δ̇
+  Scalar hysteresis = Scalar(0);      ///< the hysteretic law's loading past δ_max
+  Scalar tangential = Scalar(0);      ///< sliding and tangential damping
+  Scalar rolling = Scalar(0);
+  Scalar twisting = Scalar(0);
+  COHESIVE_HD Scalar total() const noexcept { return normal_damping + hysteresis + tangential + rolling + twisting; }
+};
+
+namespace detail {
+
+template <class Part>
+constexpr bool is_none = std::is_same<Part, none>::value;
+
+/// One part's history inside the aggregate. A non-empty history is a member; an empty one is an
+/// empty base distinct for each slot, so that it takes no bytes (C++17 has no
+/// [[no_unique_address]]); `ref` then hands out the caller's scratch object instead.
+template <int Slot, class History, bool Empty = std::is_empty<History>::value>
+struct history_slot {
+  History value{};
+  COHESIVE_HD History& ref(History& /*scratch*/) noexcept { return value; }
+  COHESIVE_HD const History& view() const noexcept { return value; }
+};
+template <int Slot, class History>
+struct history_slot<Slot, History, true> {
+  COHESIVE_HD History& ref(History& scratch) noexcept { return scratch; }
+  COHESIVE_HD History view() const noexcept { return History{}; }
+};
+
+template <class Part>
+struct part_dimension { static constexpr int value = Part::dimension; };
+template <>
+struct part_dimension<none> { static constexpr int value = 0; };
+
+template <class Law, class = void>
+struct has_hysteresis_power : std::false_type {};
+template <class Law>
+struct has_hysteresis_power<
+    Law, std::void_t<decltype(std::declval<const Law&>().hysteresis_power(
+             typename Law::scalar_type{}, typename Law::scalar_type{},
+             std::declval<const typename Law::history_type&>()))>> : std::true_type {};
+
+}  // namespace detail
+
+template <class Normal, class Tangential = none, class Rolling = none, class Twisting = none>
+class contact {
+ public:
+  using scalar_type = typename Normal::scalar_type;
+  using normal_type = Normal;
+  using tangential_type = Tangential;
+  using rolling_type = Rolling;
+  using twisting_type = Twisting;
+
+  /// The dimension the parts fix (0: any, when every part other than the normal law is none).
+  static constexpr int dimension = detail::part_dimension<Tangential>::value
+                                       ? detail::part_dimension<Tangential>::value
+                                   : detail::part_dimension<Rolling>::value
+                                       ? detail::part_dimension<Rolling>::value
+                                       : detail::part_dimension<Twisting>::value;
+
+  /// All parts' histories; `{}` is a fresh contact. Trivially copyable; parts without state
+  /// take no bytes (a normal-only contact of a stateless law is an empty struct).
+  struct history_type : detail::history_slot<0, typename Normal::history_type>,
+                        detail::history_slot<1, typename Tangential::history_type>,
+                        detail::history_slot<2, typename Rolling::history_type>,
+                        detail::history_slot<3, typename Twisting::history_type> {
+    using normal_slot = detail::history_slot<0, typename Normal::history_type>;
+    using tangential_slot = detail::history_slot<1, typename Tangential::history_type>;
+    using rolling_slot = detail::history_slot<2, typename Rolling::history_type>;
+    using twisting_slot = detail::history_slot<3, typename Twisting::history_type>;
+    /// Read access to each part's history (a fresh value for the stateless parts).
+    COHESIVE_HD decltype(auto) normal() const noexcept { return normal_slot::view(); }
+    COHESIVE_HD decltype(auto) tangential() const noexcept { return tangential_slot::view(); }
+    COHESIVE_HD decltype(auto) rolling() const noexcept { return rolling_slot::view(); }
+    COHESIVE_HD decltype(auto) twisting() const noexcept { return twisting_slot::view(); }
+  };
+
+  explicit contact(const Normal& normal, const Tangential& tangential = Tangential{},
+                   const Rolling& rolling = Rolling{}, const Twisting& twisting = Twisting{})
+      : normal_(normal), tangential_(tangential), rolling_(rolling), twisting_(twisting) {}
+
+  const Normal& normal() const noexcept { return normal_; }
+  const Tangential& tangential() const noexcept { return tangential_; }
+  const Rolling& rolling() const noexcept { return rolling_; }
+  const Twisting& twisting() const noexcept { return twisting_; }
+
+  /// Force and torques of the contact described by `g` over a step dt; updates `h`.
+  template <int Dim>
+  COHESIVE_HD contact_result<scalar_type, Dim> evaluate(const contact_geometry<scalar_type, Dim>& g,
+                                                        scalar_type dt, history_type& h) const noexcept {
+    return evaluate_impl<Dim, false>(g, dt, h, nullptr);
+  }
+
+  /// The same, also filling the power dissipated by each mechanism this step.
+  template <int Dim>
+  COHESIVE_HD contact_result<scalar_type, Dim> evaluate(const contact_geometry<scalar_type, Dim>& g,
+                                                        scalar_type dt, history_type& h,
+                                                        power_breakdown<scalar_type>& power) const noexcept {
+    return evaluate_impl<Dim, true>(g, dt, h, &power);
+  }
+
+ private:
+  template <int Dim, bool Power>
+  COHESIVE_HD contact_result<scalar_type, Dim> evaluate_impl(
+      const contact_geometry<scalar_type, Dim>& g, scalar_type dt, history_type& h,
+      power_breakdown<scalar_type>* power) const noexcept {
+    using S = scalar_type;
+    static_assert(dimension == 0 || dimension == Dim, "the parts were built for another dimension");
+    static_assert(Dim == 3 || detail::is_none<Twisting>, "twisting resistance exists only in 3D");
+    contact_result<S, Dim> r{vector_t<S, Dim>::Zero(), detail::zero_angular<S, Dim>(),
+                             detail::zero_angular<S, Dim>(), S(0)};
+    if constexpr (Power) *power = power_breakdown<S>{};
+    if (!(g.overlap > S(0))) {
+      h = history_type{};
+      return r;
+    }
+    // 1. normal
+    typename Normal::history_type normal_scratch{};
+    typename Normal::history_type& hn = h.history_type::normal_slot::ref(normal_scratch);
+    if constexpr (Power && detail::has_hysteresis_power<Normal>::value)
+      power->hysteresis = normal_.hysteresis_power(g.overlap, g.overlap_rate, hn);
+    const normal_force_parts<S> n =
+        normal_.force_parts(g.overlap, g.overlap_rate, g.effective_mass, hn);
+    if constexpr (Power) power->normal_damping = n.damping * g.overlap_rate;
+    r.normal_force = n.total;
+    r.force = n.total * g.normal;
+    const S adhesion = normal_.adhesion();
+    // 2. tangential
+    if constexpr (!detail::is_none<Tangential>) {
+      S* p = Power ? &power->tangential : nullptr;
+      typename Tangential::history_type scratch{};
+      const vector_t<S, Dim> ft = tangential_.template force<Power>(
+          g, dt, n.elastic, adhesion, h.history_type::tangential_slot::ref(scratch), p);
+      r.force += ft;
+      if constexpr (Dim == 3) {
+        const vector_t<S, 3> nxf = detail::cross(g.normal, ft);
+        r.torque_i -= g.arm_i * nxf;
+        r.torque_j -= g.arm_j * nxf;
+      } else {
+        const S nxf = detail::cross(g.normal, ft);
+        r.torque_i -= g.arm_i * nxf;
+        r.torque_j -= g.arm_j * nxf;
+      }
+    }
+    // 3. rolling
+    if constexpr (!detail::is_none<Rolling>) {
+      S* p = Power ? &power->rolling : nullptr;
+      typename Rolling::history_type scratch{};
+      const vector_t<S, Dim> fr = rolling_.template force<Power>(
+          g, dt, n.elastic, adhesion, h.history_type::rolling_slot::ref(scratch), p);
+      const angular_t<S, Dim> tr = Rolling::torque(g, fr);
+      r.torque_i += tr;
+      r.torque_j -= tr;
+    }
+    // 4. twisting
+    if constexpr (!detail::is_none<Twisting>) {
+      S* p = Power ? &power->twisting : nullptr;
+      typename Twisting::history_type scratch{};
+      const S m = twisting_.template torque<Power>(
+          g, dt, n.elastic, adhesion, h.history_type::twisting_slot::ref(scratch), p);
+      r.torque_i += m * g.normal;
+      r.torque_j -= m * g.normal;
+    }
+    return r;
+  }
+
+  Normal normal_;
+  Tangential tangential_;
+  Rolling rolling_;
+  Twisting twisting_;
+};
+
+}  // namespace cohesive

@@ -1,0 +1,126 @@
+// cohesive/geometry.hpp: the geometry and kinematics of a contact between two spheres, 2D and 3D.
+//
+// Conventions (docs/contact.md):
+//   n      unit normal from j to i, n = (x_i − x_j)/|x_i − x_j|; the force on i is N n + F_t
+//   δ      overlap R_i + R_j − |x_i − x_j|, > 0 in contact
+//   a_i    lever arm from the centre of i to the contact point, a_i = R_i − δ/2 (likewise a_j)
+//   v_c    velocity of i's material point at the contact relative to j's:
+//          v_c = v_i − v_j − (a_i ω_i + a_j ω_j) × n
+//   δ̇      = −v_c·n, > 0 while approaching;   v_t = v_c − (v_c·n) n, the sliding velocity
+//   R_eff = 1/(1/R_i + 1/R_j), m_eff = 1/(1/m_i + 1/m_j): an infinite R_j or m_j is a wall.
+// In 2D (Dim = 2) positions and velocities have two components and the angular velocity is a
+// scalar (about the out-of-plane axis); ω × r = ω (−r_y, r_x).
+// Coincident centres (|x_i − x_j| = 0) give n = e_x: the result stays finite.
+#pragma once
+
+#include <Eigen/Core>
+#include <type_traits>
+
+#include "config.hpp"
+#include "math.hpp"
+
+namespace cohesive {
+
+template <class Scalar, int Dim>
+using vector_t = Eigen::Matrix<Scalar, Dim, 1>;
+
+/// The angular velocity (and torque) type: a 3-vector in 3D, a scalar in 2D.
+template <class Scalar, int Dim>
+using angular_t = std::conditional_t<Dim == 3, vector_t<Scalar, 3>, Scalar>;
+
+namespace detail {
+
+/// ω × r (written out: Eigen's cross() needs <Eigen/Geometry>).
+template <class Scalar>
+COHESIVE_HD inline vector_t<Scalar, 3> cross(const vector_t<Scalar, 3>& w,
+                                             const vector_t<Scalar, 3>& r) noexcept {
+  return vector_t<Scalar, 3>(w.y() * r.z() - w.z() * r.y(), w.z() * r.x() - w.x() * r.z(),
+                             w.x() * r.y() - w.y() * r.x());
+}
+template <class Scalar>
+COHESIVE_HD inline vector_t<Scalar, 2> cross(Scalar w, const vector_t<Scalar, 2>& r) noexcept {
+  return vector_t<Scalar, 2>(-w * r.y(), w * r.x());
+}
+/// a × b as a torque (a 3-vector in 3D, the out-of-plane scalar in 2D).
+template <class Scalar>
+COHESIVE_HD inline Scalar cross(const vector_t<Scalar, 2>& a, const vector_t<Scalar, 2>& b) noexcept {
+  return a.x() * b.y() - a.y() * b.x();
+}
+template <class Scalar, int Dim>
+COHESIVE_HD inline angular_t<Scalar, Dim> zero_angular() noexcept {
+  if constexpr (Dim == 3) return vector_t<Scalar, 3>::Zero();
+  else return Scalar(0);
+}
+/// 1/(1/a + 1/b), exact for a wall (b = +∞).
+template <class Scalar>
+COHESIVE_HD constexpr Scalar harmonic(Scalar a, Scalar b) noexcept {
+  return Scalar(1) / (Scalar(1) / a + Scalar(1) / b);
+}
+
+}  // namespace detail
+
+/// Everything the contact parts need to know about one pair, computed once per step.
+template <class Scalar, int Dim>
+struct contact_geometry {
+  static_assert(Dim == 2 || Dim == 3, "contact geometry is 2D or 3D");
+  using vector = vector_t<Scalar, Dim>;
+  using angular = angular_t<Scalar, Dim>;
+
+  vector normal;               ///< n, unit, from j to i
+  Scalar overlap;              ///< δ
+  Scalar overlap_rate;         ///< δ̇ = −v_c·n
+  vector tangential_velocity;  ///< v_t
+  angular relative_rotation;   ///< ω_i − ω_j
+  Scalar arm_i, arm_j;         ///< lever arms a_i = R_i − δ/2, a_j = R_j − δ/2
+  Scalar effective_radius;     ///< R_eff
+  Scalar effective_mass;       ///< m_eff
+
+  COHESIVE_HD bool in_contact() const noexcept { return overlap > Scalar(0); }
+};
+
+/// The geometry of spheres i and j from Eigen vectors.
+template <class Scalar, int Dim>
+COHESIVE_HD contact_geometry<Scalar, Dim> make_geometry(
+    const vector_t<Scalar, Dim>& x_i, const vector_t<Scalar, Dim>& x_j,
+    const vector_t<Scalar, Dim>& v_i, const vector_t<Scalar, Dim>& v_j,
+    const angular_t<Scalar, Dim>& w_i, const angular_t<Scalar, Dim>& w_j, Scalar radius_i,
+    Scalar radius_j, Scalar mass_i, Scalar mass_j) noexcept {
+  using vector = vector_t<Scalar, Dim>;
+  contact_geometry<Scalar, Dim> g;
+  const vector d = x_i - x_j;
+  const Scalar r = d.norm();
+  g.normal = r > Scalar(0) ? vector(d / r) : vector(vector::UnitX());
+  g.overlap = radius_i + radius_j - r;
+  g.arm_i = radius_i - g.overlap / Scalar(2);
+  g.arm_j = radius_j - g.overlap / Scalar(2);
+  const angular_t<Scalar, Dim> w_arm = g.arm_i * w_i + g.arm_j * w_j;
+  const vector vc = v_i - v_j - detail::cross(w_arm, g.normal);
+  const Scalar vn = vc.dot(g.normal);
+  g.overlap_rate = -vn;
+  g.tangential_velocity = vc - vn * g.normal;
+  g.relative_rotation = w_i - w_j;
+  g.effective_radius = detail::harmonic(radius_i, radius_j);
+  g.effective_mass = detail::harmonic(mass_i, mass_j);
+  return g;
+}
+
+/// The same from plain arrays (a host with its own vector type calls this without copying):
+/// x, v point to Dim scalars, w to 3 scalars in 3D and 1 in 2D.
+template <int Dim, class Scalar>
+COHESIVE_HD contact_geometry<Scalar, Dim> make_geometry(const Scalar* x_i, const Scalar* x_j,
+                                                        const Scalar* v_i, const Scalar* v_j,
+                                                        const Scalar* w_i, const Scalar* w_j,
+                                                        Scalar radius_i, Scalar radius_j,
+                                                        Scalar mass_i, Scalar mass_j) noexcept {
+  using vmap = Eigen::Map<const vector_t<Scalar, Dim>>;
+  if constexpr (Dim == 3) {
+    using wmap = Eigen::Map<const vector_t<Scalar, 3>>;
+    return make_geometry<Scalar, 3>(vmap(x_i), vmap(x_j), vmap(v_i), vmap(v_j), wmap(w_i),
+                                    wmap(w_j), radius_i, radius_j, mass_i, mass_j);
+  } else {
+    return make_geometry<Scalar, 2>(vmap(x_i), vmap(x_j), vmap(v_i), vmap(v_j), *w_i, *w_j,
+                                    radius_i, radius_j, mass_i, mass_j);
+  }
+}
+
+}  // namespace cohesive

@@ -1,0 +1,149 @@
+// cohesive/tangential.hpp: tangential friction of a contact, 2D and 3D.
+//
+// cundall_strack (Cundall & Strack 1979; LAMMPS `tangential linear_history`): a spring ξ (the
+// elastic tangential displacement, the per-contact history), a dashpot and a Coulomb slider.
+// Each step (docs/contact.md):
+//   1. ξ ← ξ − (ξ·n) n, rescaled to its old length (brought into the current tangent plane,
+//      Luding 2008 Eq. 17, as LAMMPS `rotate_rescale_vec`);
+//   2. ξ ← ξ + v_t dt                          (v_t: sliding velocity at the contact point)
+//   3. F_t = −k_t ξ − m_eff γ_t v_t
+//   4. if |F_t| > μ F_n,crit: F_t ← μ F_n,crit F_t/|F_t| and ξ ← −(F_t + m_eff γ_t v_t)/k_t
+//      (the spring is shortened to what the slider transmits; Thornton et al. 2013 Eq. 18)
+// F_n,crit follows the Coulomb rule of coulomb.hpp (default Thornton's |N_el + 2 N_c|, PHYSICS.md
+// §5b). Damping follows the normal laws' convention: γ_t is a rate, the dashpot force m_eff γ_t v_t.
+// Defaults (PHYSICS.md §5b): μ = 0.5 and, for the Hookean laws, k_t = (2/7) k_n, γ_t = γ_n.
+// The history is reset when the contact is lost (δ ≤ 0; done by `contact`).
+//
+// viscous_coulomb (LAMMPS `tangential linear_nohistory`): F_t = −min(m_eff γ_t |v_t|, μ F_n,crit)
+// v_t/|v_t|, no history.
+#pragma once
+
+#include <cmath>
+
+#include "coulomb.hpp"
+#include "errors.hpp"
+#include "geometry.hpp"
+
+namespace cohesive {
+
+template <class Scalar = double, int Dim = 3>
+class cundall_strack {
+ public:
+  using scalar_type = Scalar;
+  static constexpr int dimension = Dim;
+  using vector = vector_t<Scalar, Dim>;
+
+  struct params {
+    Scalar stiffness;                 ///< k_t [force/length], > 0
+    Scalar damping = Scalar(0);       ///< γ_t [1/time], >= 0: dashpot m_eff γ_t v_t
+    Scalar friction = Scalar(0.5);    ///< μ, >= 0
+    coulomb_limit limit = coulomb_limit::thornton;
+  };
+  using params_type = params;
+
+  /// ξ, the elastic tangential displacement; `{}` = no stretch.
+  struct history_type {
+    Scalar spring[Dim];
+  };
+
+  static parameter_check check(const params& p) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("cundall_strack", "stiffness", p.stiffness),
+         detail::require_nonnegative_finite("cundall_strack", "damping", p.damping),
+         detail::require_nonnegative_finite("cundall_strack", "friction", p.friction)});
+  }
+  explicit cundall_strack(const params& p) : p_(p) { detail::throw_if_invalid(check(p)); }
+  cundall_strack(Scalar stiffness, Scalar damping, Scalar friction,
+                 coulomb_limit limit = coulomb_limit::thornton)
+      : cundall_strack(params{stiffness, damping, friction, limit}) {}
+
+  /// k_t = (2/7) k_n and γ_t = γ_n for a Hookean normal law with `stiffness()` and `damping()`
+  /// (equal normal and tangential periods for solid spheres; PHYSICS.md §5b).
+  template <class HookeanLaw>
+  static cundall_strack matching(const HookeanLaw& normal, Scalar friction = Scalar(0.5),
+                                 coulomb_limit limit = coulomb_limit::thornton) {
+    return cundall_strack(Scalar(2) / Scalar(7) * normal.stiffness(), normal.damping(), friction,
+                          limit);
+  }
+
+  const params& parameters() const noexcept { return p_; }
+
+  /// The tangential force on i; updates ξ. `power`, when asked for, receives the power
+  /// dissipated this step: −F_t·v_t minus the rate of change of the spring energy ½ k_t |ξ|².
+  template <bool Power = false>
+  COHESIVE_HD vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
+                           Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
+    Eigen::Map<vector> xi(h.spring);
+    Scalar energy_before = Scalar(0);
+    if constexpr (Power) energy_before = p_.stiffness * xi.squaredNorm() / Scalar(2);
+    xi = detail::rotate_into_plane(vector(xi), g.normal);
+    xi += g.tangential_velocity * dt;
+    const vector f_damp = -(g.effective_mass * p_.damping) * g.tangential_velocity;
+    vector f = -p_.stiffness * xi + f_damp;
+    const Scalar f_max =
+        p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
+    const Scalar f2 = f.squaredNorm();
+    if (f2 > f_max * f_max) {
+      using std::sqrt;
+      f *= f_max / sqrt(f2);
+      xi = (f_damp - f) / p_.stiffness;
+    }
+    if constexpr (Power) {
+      const Scalar energy_after = p_.stiffness * xi.squaredNorm() / Scalar(2);
+      *power = -f.dot(g.tangential_velocity) -
+               (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
+    }
+    return f;
+  }
+
+ private:
+  params p_;
+};
+
+template <class Scalar = double, int Dim = 3>
+class viscous_coulomb {
+ public:
+  using scalar_type = Scalar;
+  static constexpr int dimension = Dim;
+  using vector = vector_t<Scalar, Dim>;
+
+  struct params {
+    Scalar damping;                   ///< γ_t [1/time], >= 0: force m_eff γ_t v_t below the limit
+    Scalar friction = Scalar(0.5);    ///< μ
+    coulomb_limit limit = coulomb_limit::thornton;
+  };
+  using params_type = params;
+  struct history_type {};
+
+  static parameter_check check(const params& p) noexcept {
+    return detail::first_violation(
+        {detail::require_nonnegative_finite("viscous_coulomb", "damping", p.damping),
+         detail::require_nonnegative_finite("viscous_coulomb", "friction", p.friction)});
+  }
+  explicit viscous_coulomb(const params& p) : p_(p) { detail::throw_if_invalid(check(p)); }
+  viscous_coulomb(Scalar damping, Scalar friction, coulomb_limit limit = coulomb_limit::thornton)
+      : viscous_coulomb(params{damping, friction, limit}) {}
+
+  const params& parameters() const noexcept { return p_; }
+
+  template <bool Power = false>
+  COHESIVE_HD vector force(const contact_geometry<Scalar, Dim>& g, Scalar /*dt*/,
+                           Scalar elastic_normal, Scalar adhesion, history_type& /*h*/,
+                           Scalar* power = nullptr) const noexcept {
+    vector f = -(g.effective_mass * p_.damping) * g.tangential_velocity;
+    const Scalar f_max =
+        p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
+    const Scalar f2 = f.squaredNorm();
+    if (f2 > f_max * f_max) {
+      using std::sqrt;
+      f *= f_max / sqrt(f2);
+    }
+    if constexpr (Power) *power = -f.dot(g.tangential_velocity);
+    return f;
+  }
+
+ private:
+  params p_;
+};
+
+}  // namespace cohesive

@@ -1,0 +1,127 @@
+// cohesive/twisting.hpp: twisting resistance (3D only: in 2D the normal lies in the plane and
+// the spin has no component along it).
+//
+// Both variants follow LAMMPS (`twisting sds`, `twisting marshall`; Marshall, J. Comput. Phys.
+// 228 (2009) 1541, Eqs. 29, 30, 32, 34, 44), with the twist angle φ as history:
+//   ω_tw = (ω_i − ω_j)·n;  φ ← φ + ω_tw dt;  M = −k_tw φ − γ_tw ω_tw
+//   |M| limited to μ_tw F_n,crit; when it slips φ ← −(M + γ_tw ω_tw)/k_tw
+//   torque on i: M n; on j: −M n.
+// sds: k_tw [torque/rad], γ_tw [torque·time], μ_tw [length], given.
+// marshall: from the tangential spring and the contact radius a = sqrt(R_eff δ):
+//   k_tw = ½ k_t a², γ_tw = ½ m_eff γ_t a², μ_tw = (2/3) μ_t a (Marshall 2009 Eq. 32).
+// (One change from LAMMPS: on slip the torque keeps the sign of M, not of ω_tw, so a spring
+// left over-stretched by a drop of F_n,crit relaxes to the limit instead of to zero.)
+#pragma once
+
+#include <cmath>
+
+#include "coulomb.hpp"
+#include "errors.hpp"
+#include "geometry.hpp"
+#include "tangential.hpp"
+
+namespace cohesive {
+
+namespace detail {
+template <class Scalar, bool Power>
+COHESIVE_HD inline Scalar twist_torque(Scalar k, Scalar damp, Scalar limit, Scalar omega, Scalar dt,
+                                       Scalar& angle, Scalar* power) noexcept {
+  Scalar energy_before = Scalar(0);
+  if constexpr (Power) energy_before = k * angle * angle / Scalar(2);
+  angle += omega * dt;
+  Scalar m = -k * angle - damp * omega;
+  using std::fabs;
+  if (fabs(m) > limit) {
+    m = m > Scalar(0) ? limit : -limit;
+    angle = k > Scalar(0) ? -(m + damp * omega) / k : Scalar(0);
+  }
+  if constexpr (Power) {
+    const Scalar energy_after = k * angle * angle / Scalar(2);
+    *power = -m * omega - (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
+  }
+  return m;
+}
+}  // namespace detail
+
+template <class Scalar = double>
+class twisting_sds {
+ public:
+  using scalar_type = Scalar;
+  static constexpr int dimension = 3;
+
+  struct params {
+    Scalar stiffness;                 ///< k_tw [torque/rad], > 0
+    Scalar damping = Scalar(0);       ///< γ_tw [torque·time], >= 0
+    Scalar friction = Scalar(0);      ///< μ_tw [length], >= 0
+    coulomb_limit limit = coulomb_limit::thornton;
+  };
+  using params_type = params;
+  struct history_type {
+    Scalar angle;  ///< φ
+  };
+
+  static parameter_check check(const params& p) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("twisting_sds", "stiffness", p.stiffness),
+         detail::require_nonnegative_finite("twisting_sds", "damping", p.damping),
+         detail::require_nonnegative_finite("twisting_sds", "friction", p.friction)});
+  }
+  explicit twisting_sds(const params& p) : p_(p) { detail::throw_if_invalid(check(p)); }
+  twisting_sds(Scalar stiffness, Scalar damping, Scalar friction,
+               coulomb_limit limit = coulomb_limit::thornton)
+      : twisting_sds(params{stiffness, damping, friction, limit}) {}
+
+  const params& parameters() const noexcept { return p_; }
+
+  /// The twisting torque magnitude M along n (torque on i: M n); updates φ.
+  template <bool Power = false>
+  COHESIVE_HD Scalar torque(const contact_geometry<Scalar, 3>& g, Scalar dt, Scalar elastic_normal,
+                            Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
+    const Scalar limit =
+        p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
+    return detail::twist_torque<Scalar, Power>(p_.stiffness, p_.damping, limit,
+                                               g.relative_rotation.dot(g.normal), dt, h.angle,
+                                               power);
+  }
+
+ private:
+  params p_;
+};
+
+template <class Scalar = double>
+class twisting_marshall {
+ public:
+  using scalar_type = Scalar;
+  static constexpr int dimension = 3;
+  using params = typename cundall_strack<Scalar, 3>::params;  ///< the tangential spring's
+  using params_type = params;
+  struct history_type {
+    Scalar angle;  ///< φ
+  };
+
+  explicit twisting_marshall(const params& tangential) : p_(tangential) {
+    detail::throw_if_invalid(cundall_strack<Scalar, 3>::check(tangential));
+  }
+  explicit twisting_marshall(const cundall_strack<Scalar, 3>& tangential)
+      : twisting_marshall(tangential.parameters()) {}
+
+  const params& parameters() const noexcept { return p_; }
+
+  template <bool Power = false>
+  COHESIVE_HD Scalar torque(const contact_geometry<Scalar, 3>& g, Scalar dt, Scalar elastic_normal,
+                            Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
+    const Scalar a2 = g.effective_radius * detail::max(g.overlap, Scalar(0));  // a² = R_eff δ
+    using std::sqrt;
+    const Scalar k = p_.stiffness * a2 / Scalar(2);
+    const Scalar damp = g.effective_mass * p_.damping * a2 / Scalar(2);
+    const Scalar limit = Scalar(2) / Scalar(3) * p_.friction * sqrt(a2) *
+                         detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
+    return detail::twist_torque<Scalar, Power>(k, damp, limit, g.relative_rotation.dot(g.normal),
+                                               dt, h.angle, power);
+  }
+
+ private:
+  params p_;
+};
+
+}  // namespace cohesive
