@@ -1,10 +1,22 @@
-// cohesive/cohesive.hpp: everything the library offers, in one include.
+// cohesive/cohesive.hpp: everything the library offers, in one include (needs Eigen; and GSL
+// for collision.hpp, which is therefore NOT included here: include it yourself and link
+// cohesive::collision).
 #pragma once
 
+#include "coarse_graining.hpp"
 #include "config.hpp"
+#include "contact.hpp"
+#include "coulomb.hpp"
 #include "dmt_hertz.hpp"
 #include "dmt_hooke_hysteretic.hpp"
 #include "errors.hpp"
+#include "exponent_fit.hpp"
+#include "geometry.hpp"
 #include "jkr_hooke.hpp"
 #include "material.hpp"
 #include "math.hpp"
+#include "rheology.hpp"
+#include "rolling.hpp"
+#include "scaling.hpp"
+#include "tangential.hpp"
+#include "twisting.hpp"
