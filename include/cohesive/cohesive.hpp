@@ -3,6 +3,7 @@
 // cohesive::collision).
 #pragma once
 
+#include "batch.hpp"
 #include "coarse_graining.hpp"
 #include "config.hpp"
 #include "contact.hpp"

@@ -22,7 +22,12 @@ template <class Scalar = double>
 class surface_energy {
  public:
   static surface_energy per_surface(Scalar gamma) { return surface_energy(gamma); }
-  static surface_energy from_work_of_adhesion(Scalar w) { return surface_energy(w / Scalar(2)); }
+  /// w is checked as itself, so that a rejection names `work_of_adhesion` and the value given.
+  static surface_energy from_work_of_adhesion(Scalar w) {
+    detail::throw_if_invalid(
+        detail::require_nonnegative_finite("surface_energy", "work_of_adhesion", w));
+    return surface_energy(w / Scalar(2));
+  }
 
   Scalar gamma() const noexcept { return gamma_; }                        ///< γ, one surface
   Scalar work_of_adhesion() const noexcept { return Scalar(2) * gamma_; }  ///< w = 2γ
