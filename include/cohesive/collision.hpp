@@ -89,7 +89,8 @@ struct collision_options {
 enum class collision_end {
   separated,   ///< δ returned to 0 while receding
   captured,    ///< E < 0 (or a turning point inside the contact): the pair can never separate
-  time_limit,  ///< still in contact after max_time without proof either way (e.g. N_c = 0, overdamped)
+  time_limit,  ///< still in contact after max_time without proof either way
+  never_separates,  ///< N_c = 0 and an overdamped linear law: δ decays to 0 without reaching it
 };
 
 struct collision_outcome {
@@ -183,6 +184,17 @@ inline double adhesion_of(const jkr_hooke<double>& l) { return l.adhesion(); }
 inline double adhesion_of(const dmt_hertz<double>& l) { return l.adhesion(); }
 inline double adhesion_of(const dmt_hooke_hysteretic<double>& l) { return l.adhesion(); }
 
+// Without adhesion the Hookean laws are a linear spring–dashpot on m_eff = m/2 (stiffness k_n):
+// overdamped, it never returns to δ = 0 (PHYSICS.md §1). The Hertzian law's damping vanishes
+// with δ, so it has no such shortcut.
+inline bool is_overdamped_linear(const jkr_hooke<double>& l, double m) {
+  return !(l.restitution_without_adhesion(m) > 0);
+}
+inline bool is_overdamped_linear(const dmt_hooke_hysteretic<double>& l, double m) {
+  return !(l.restitution_without_adhesion(m) > 0);
+}
+inline bool is_overdamped_linear(const dmt_hertz<double>&, double) { return false; }
+
 /// Restores the GSL error handler on scope exit.
 class gsl_handler_guard {
  public:
@@ -216,8 +228,12 @@ inline const gsl_odeiv2_step_type* gsl_type(ode_stepper s) {
 /// RAII owner of a gsl_odeiv2_driver.
 class ode_driver {
  public:
+  // Error control D_i = ε_abs + ε |y_i| with ε_abs = 1e-14 ε, in effect relative: a state
+  // decaying towards 0 (an overdamped creep) keeps its relative precision instead of being stepped
+  // across 0 once it falls below an absolute tolerance (tests/unit/test_collision.cpp). Near a
+  // zero crossing of a component the steps shrink geometrically for a few steps, then cross.
   ode_driver(const gsl_odeiv2_system* sys, ode_stepper s, double h0, double tol)
-      : d_(gsl_odeiv2_driver_alloc_y_new(sys, gsl_type(s), h0, tol, tol)) {
+      : d_(gsl_odeiv2_driver_alloc_y_new(sys, gsl_type(s), h0, 1e-14 * tol, tol)) {
     if (!d_) throw collision_error("cohesive::collide: GSL could not allocate the ODE driver");
   }
   ~ode_driver() { gsl_odeiv2_driver_free(d_); }
@@ -238,7 +254,7 @@ class ode_driver {
 template <class Law>
 class collision_system {
  public:
-  static constexpr std::size_t dim = is_hysteretic<Law>::value ? 3 : 2;
+  static constexpr std::size_t dim = 2;
 
   collision_system(const Law& law, double particle_mass, double length, double time)
       : law_(law), m_eff_(particle_mass / 2), L_(length), T_(time), V_(length / time),
@@ -249,10 +265,14 @@ class collision_system {
   double velocity() const noexcept { return V_; }
   unsigned long evaluations() const noexcept { return evaluations_; }
 
-  typename Law::history_type history(const double* y) const noexcept {
-    typename Law::history_type h{};
-    if constexpr (is_hysteretic<Law>::value) h.unloading_offset = L_ * y[2];
-    return h;
+  /// The branch history, frozen during a step (the right-hand side is then a continuous,
+  /// piecewise-smooth function of the state) and advanced by the law's own kernel after it.
+  const typename Law::history_type& history(const double*) const noexcept { return h_; }
+
+  /// Applies the kernel's history update at the accepted state y (a no-op for stateless laws).
+  void commit(const double* y) noexcept {
+    const double delta = L_ * y[0];
+    if (delta > 0) (void)law_.force(delta, V_ * y[1], m_eff_, h_);
   }
 
   /// Right-hand side; the law is continued at δ ≤ 0 by its value at δ → 0+ (only trial stages
@@ -265,20 +285,12 @@ class collision_system {
     const double n = law_.force(delta, rate, m_eff_, h);
     f[0] = y[1];
     f[1] = -accel_ * n;
-    if constexpr (is_hysteretic<Law>::value) {
-      const hysteretic_branch b = law_.branch(delta, history(y));
-      const bool moving = (b == hysteretic_branch::loading && y[1] > 0) ||
-                          (b == hysteretic_branch::adhesive && y[1] < 0);
-      const double slope = (law_.unloading_stiffness() - law_.loading_stiffness()) /
-                           law_.unloading_stiffness();
-      f[2] = moving ? slope * y[1] : 0.0;
-    }
     return (std::isfinite(f[0]) && std::isfinite(f[1])) ? GSL_SUCCESS : GSL_EBADFUNC;
   }
 
   /// Forward-difference Jacobian (for the implicit steppers); the system is autonomous.
   int jacobian(const double* y, double* dfdy, double* dfdt) noexcept {
-    double f0[3], f1[3], yp[3];
+    double f0[dim], f1[dim], yp[dim];
     if (rhs(y, f0) != GSL_SUCCESS) return GSL_EBADFUNC;
     for (std::size_t j = 0; j < dim; ++j) {
       for (std::size_t i = 0; i < dim; ++i) yp[i] = y[i];
@@ -309,6 +321,7 @@ class collision_system {
  private:
   const Law& law_;
   double m_eff_, L_, T_, V_, accel_;
+  typename Law::history_type h_{};
   unsigned long evaluations_ = 0;
 };
 
@@ -380,6 +393,15 @@ collision_outcome collide(const Law& law, double particle_mass, double impact_ve
       {detail::require_positive_finite("collide", "particle_mass", particle_mass),
        detail::require_positive_finite("collide", "impact_velocity", impact_velocity),
        detail::require_positive_finite("collide", "tolerance", options.tolerance)}));
+  if (!(detail::adhesion_of(law) > 0) && detail::is_overdamped_linear(law, particle_mass)) {
+    collision_outcome never;  // the overdamped linear oscillator never returns to δ = 0
+    never.stuck = true;
+    never.end = collision_end::never_separates;
+    never.contact_time = std::numeric_limits<double>::infinity();
+    never.max_overlap = law.max_overlap(particle_mass, impact_velocity);  // upper bound
+    never.stepper_used = options.stepper;
+    return never;
+  }
   detail::gsl_handler_guard guard;
 
   double L = 0, T = 0;
@@ -395,6 +417,8 @@ collision_outcome collide(const Law& law, double particle_mass, double impact_ve
   collision_outcome out;
   ode_stepper current = options.stepper == ode_stepper::automatic ? ode_stepper::rk8pd : options.stepper;
   bool approaching = true;  // before the first maximum of δ
+  double t_captured = -1;   // when E < 0 was first seen (escape-margin mode)
+  constexpr double margin_time = 10;  // in units of T
   unsigned long explicit_steps = 0;
 
   auto finish_separated = [&](double t_end, const double* ye) {
@@ -440,11 +464,24 @@ collision_outcome collide(const Law& law, double particle_mass, double impact_ve
       const double step = t - t_prev;
       double ye[3];
       // Event: the maximum overlap (δ̇ crosses 0 downwards on the way in).
-      if (approaching && y[1] <= 0) {
+      if (approaching && y[1] <= 0 && y[0] > 0) {
         const double tau = detail::locate(sys, &gs, tol, y_prev, step, 1, ye);
         out.max_overlap = std::max(out.max_overlap, ye[0] * L);
         approaching = false;
-        (void)tau;
+        if (t_captured >= 0 && options.stop_when_captured) {
+          finish_captured(t_prev + tau, ye);
+          break;
+        }
+        if constexpr (detail::is_hysteretic<Law>::value) {
+          // The force leaves the loading line here: restart from the turning point with the
+          // history moved to it, so that no step straddles the switch.
+          for (std::size_t i = 0; i < dim; ++i) y[i] = ye[i];
+          t = t_prev + tau;
+          sys.commit(y);
+          gsl_odeiv2_driver_reset(d);
+          h = std::max(tau, 1e-6);
+          continue;
+        }
       }
       // Event: separation (δ crosses 0 while receding).
       if (y[0] <= 0 && y_prev[0] > 0) {
@@ -452,19 +489,42 @@ collision_outcome collide(const Law& law, double particle_mass, double impact_ve
         finish_separated(t_prev + tau, ye);
         break;
       }
-      // Event: a receding turning point inside the contact (δ̇ crosses 0 upwards): captured.
-      if (!approaching && y_prev[1] < 0 && y[1] >= 0 && y[0] > 0) {
+      // Event: a receding turning point (δ̇ crosses 0 upwards). δ is smallest there, so if it
+      // is <= 0 the pair crossed δ = 0 first within the step (a grazing separation that the
+      // continued force turned round): locate that crossing. Otherwise the pair is captured,
+      // since W > 0 wherever the receding motion can stop (N_el <= 0); a turning point with
+      // E >= 0 is a grazing separation below the resolution and is reported as one.
+      if (!approaching && y_prev[1] < 0 && y[1] >= 0) {
         const double tau = detail::locate(sys, &gs, tol, y_prev, step, 1, ye);
-        finish_captured(t_prev + tau, ye);
+        if (ye[0] <= 0) {
+          const double tau0 = detail::locate(sys, &gs, tol, y_prev, tau, 0, ye);
+          finish_separated(t_prev + tau0, ye);
+        } else if (sys.energy(ye) < 0) {
+          finish_captured(t_prev + tau, ye);
+        } else {
+          finish_separated(t_prev + tau, ye);
+          out.rebound_velocity = 0;
+          out.restitution = 0;
+          out.escape_energy = sys.energy(ye) * 0.5 * particle_mass * sys.velocity() * sys.velocity();
+        }
         break;
       }
-      if (options.stop_when_captured && !approaching && sys.energy(y) < 0) {
+      // Capture proven by the energy. Unless the caller wants the escape margin (the energy at
+      // the receding turning point, continuous across v_c), stop at once. With the margin, go on
+      // to that turning point, but for at most `margin_time` after the proof: a pair that creeps
+      // into the well without turning is deep inside it, far from any threshold.
+      // (While approaching, the maximum overlap is still to be located first; a pair that creeps
+      // into the well without a maximum is stopped `margin_time` after the proof.)
+      out.max_overlap = std::max(out.max_overlap, y[0] * L);
+      if (t_captured < 0 && sys.energy(y) < 0) t_captured = t;
+      if (t_captured >= 0 && ((!approaching && options.stop_when_captured) ||
+                              t - t_captured > margin_time)) {
         finish_captured(t, y);
         break;
       }
-      if (!approaching) out.max_overlap = std::max(out.max_overlap, y[0] * L);
-      if (options.stepper == ode_stepper::automatic && current == ode_stepper::rk8pd &&
-          ++explicit_steps > options.stiffness_step_limit) {
+      sys.commit(y);
+      if (options.stepper == ode_stepper::automatic &&
+          current == ode_stepper::rk8pd && ++explicit_steps > options.stiffness_step_limit) {
         current = ode_stepper::msbdf;  // the explicit step count shows stiffness
         out.switched_to_implicit = true;
         restart = true;
@@ -498,7 +558,7 @@ double escape_margin(const Law& law, double m, double v, const collision_options
 /// (SI 9), by a logarithmic scan of the escape margin over [scan_min, scan_max] natural
 /// velocities (which also checks whether the sticking set is one interval), then a bracketed
 /// root search (Illinois) on each switch found. `error_estimate` adds the final bracket width
-/// and the shift of the root when the collision is re-integrated 100× more tightly.
+/// and the shift of the root when the collision is re-integrated 10× more loosely.
 template <class Law>
 critical_velocity_result critical_velocity(const Law& law, double particle_mass,
                                            const critical_velocity_options& options = {}) {
@@ -541,38 +601,44 @@ critical_velocity_result critical_velocity(const Law& law, double particle_mass,
     gs[k] = detail::escape_margin(law, particle_mass, vs[k], co, res.collisions);
   }
 
+  // Illinois false position in log v on g; g >= 0 counts as separated (as in the scan), so a
+  // point with g = 0 never collapses the bracket. Returns the root, the half-width of the
+  // final bracket, and the secant slope dg/dv across it (from the true g values).
+  struct refined {
+    double root, half_width, slope;
+  };
   auto refine = [&](double a, double b, double fa, double fb) {
-    // Illinois false position in log v on g.
     double la = std::log(a), lb = std::log(b);
+    double ga = fa, gb = fb;  // true values (fa, fb get halved by Illinois)
     int side = 0;
-    for (int it = 0; it < 100 && (lb - la) > options.relative_tolerance * 0.5; ++it) {
+    for (int it = 0; it < 200 && (lb - la) > options.relative_tolerance * 0.5; ++it) {
       double lc = lb - fb * (lb - la) / (fb - fa);
-      if (!(lc > la && lc < lb)) lc = 0.5 * (la + lb);
+      if (!(lc > la && lc < lb) || !std::isfinite(lc)) lc = 0.5 * (la + lb);
+      // Guard against a one-sided crawl: bisect when the bracket did not halve recently.
+      if (it % 8 == 7) lc = 0.5 * (la + lb);
       const double fc = detail::escape_margin(law, particle_mass, std::exp(lc), co, res.collisions);
-      if (fc == 0) { la = lb = lc; break; }
-      if ((fc > 0) == (fb > 0)) {
-        lb = lc; fb = fc;
+      if ((fc >= 0) == (fb >= 0)) {
+        lb = lc; fb = fc; gb = fc;
         if (side == -1) fa /= 2;
         side = -1;
       } else {
-        la = lc; fa = fc;
+        la = lc; fa = fc; ga = fc;
         if (side == 1) fb /= 2;
         side = 1;
       }
     }
-    const double root = std::exp(0.5 * (la + lb));
-    const double bracket = root * 0.5 * (lb - la);
-    return std::pair<double, double>(root, bracket);
+    const double va = std::exp(la), vb = std::exp(lb);
+    return refined{0.5 * (va + vb), 0.5 * (vb - va), (gb - ga) / (vb - va)};
   };
 
-  std::vector<double> brackets;
+  std::vector<refined> brackets;
   for (int i = 0; i + 1 < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const bool sa = gs[k] < 0, sb = gs[k + 1] < 0;
     if (sa == sb) continue;
-    const auto rb = refine(vs[k], vs[k + 1], gs[k], gs[k + 1]);
-    res.thresholds.push_back(sticking_threshold{rb.first, sa});
-    brackets.push_back(rb.second);
+    const refined rb = refine(vs[k], vs[k + 1], gs[k], gs[k + 1]);
+    res.thresholds.push_back(sticking_threshold{rb.root, sa});
+    brackets.push_back(rb);
   }
 
   const bool stuck_low = gs.front() < 0;
@@ -585,18 +651,22 @@ critical_velocity_result critical_velocity(const Law& law, double particle_mass,
   } else {
     const sticking_threshold& first = res.thresholds.front();
     res.value = first.velocity;
-    // Error: bracket plus the root shift under a 100x tighter integration (one extra root search
-    // would double the cost; instead the margin's change at the root over its local slope).
-    collision_options tight = co;
-    tight.tolerance = std::max(1e-14, co.tolerance * 1e-2);
-    const double dv = res.value * std::max(options.relative_tolerance, 1e-6);
-    const double g_lo = detail::escape_margin(law, particle_mass, res.value - dv, co, res.collisions);
-    const double g_hi = detail::escape_margin(law, particle_mass, res.value + dv, co, res.collisions);
-    const double g_tight = detail::escape_margin(law, particle_mass, res.value, tight, res.collisions);
+    // Error: the final bracket plus the root shift when the collision at v_c is re-integrated
+    // 10x more loosely, |g_loose(v_c) − g(v_c)| over the secant slope of g across the bracket:
+    // for a convergent integration the error at the working tolerance is below the change it
+    // undergoes when the tolerance is loosened tenfold, so this errs on the safe side.
+    collision_options loose = co;
+    loose.tolerance = std::min(1e-4, co.tolerance * 10);
+    const refined& b = brackets.front();
+    const double g_loose = detail::escape_margin(law, particle_mass, res.value, loose, res.collisions);
     const double g_here = detail::escape_margin(law, particle_mass, res.value, co, res.collisions);
-    const double slope = (g_hi - g_lo) / (2 * dv);
-    const double shift = (slope != 0) ? std::fabs(g_tight - g_here) / std::fabs(slope) : 0.0;
-    res.error_estimate = brackets.front() + shift;
+    double shift = 0;
+    if (b.slope != 0 && std::isfinite(b.slope)) {
+      shift = std::fabs(g_loose - g_here) / std::fabs(b.slope);
+    } else {
+      shift = res.value * (std::pow(options.scan_max / options.scan_min, 1.0 / double(n - 1)) - 1);
+    }
+    res.error_estimate = b.half_width + shift;
     if (res.thresholds.size() >= 2 && !res.thresholds[1].sticks_below)
       res.upper_value = res.thresholds[1].velocity;
   }
