@@ -19,11 +19,12 @@
 // Conversely the outcome is settled within the first contact: the receding pair either reaches
 // δ = 0 (separation) or turns round inside (where W > 0, hence E < 0: captured).
 //
-// Integration: GSL odeiv2 adaptive steppers on the scaled state (δ/L, δ̇/V) (plus δ_0/L for the
-// hysteretic law, carried as a third ODE variable: dδ_0/dt = (1 − k_n/k'_n) δ̇ while the force is
-// on the loading line and loading, or on the adhesive line and unloading; else 0). Events
-// (δ = 0 receding, δ̇ = 0) are located to the tolerance by re-integrating the last step from its
-// start with a root search on its length. GSL's default error handler (which aborts) is switched
+// Integration: GSL odeiv2 adaptive steppers on the scaled state (δ/L, δ̇/V), with a relative
+// error control. The hysteretic law's history δ_0 is frozen during each step (the right-hand
+// side is then continuous and piecewise smooth) and advanced after it by the law's own kernel;
+// the integration restarts at the turning point where the force leaves the loading line, so no
+// step straddles that switch. Events (δ = 0 receding, δ̇ = 0) are located to the tolerance by
+// re-integrating the last step from its start with a root search on its length. GSL's default error handler (which aborts) is switched
 // off for the duration of each call and restored afterwards (process-global state: do not run
 // collision analysis concurrently with other GSL code that relies on the handler).
 //
@@ -656,7 +657,7 @@ critical_velocity_result critical_velocity(const Law& law, double particle_mass,
     // for a convergent integration the error at the working tolerance is below the change it
     // undergoes when the tolerance is loosened tenfold, so this errs on the safe side.
     collision_options loose = co;
-    loose.tolerance = std::min(1e-4, co.tolerance * 10);
+    loose.tolerance = co.tolerance * 10;
     const refined& b = brackets.front();
     const double g_loose = detail::escape_margin(law, particle_mass, res.value, loose, res.collisions);
     const double g_here = detail::escape_margin(law, particle_mass, res.value, co, res.collisions);

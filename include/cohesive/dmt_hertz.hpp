@@ -131,6 +131,12 @@ class dmt_hertz {
 
   // ---- closed-form analysis ------------------------------------------------------------
 
+  /// Velocity-Verlet steps per elastic half period t_el in `recommended_time_step`: the smallest
+  /// N for which restitution and critical velocity are within 1 percent in the study of
+  /// docs/collision.md (benchmarks/timestep_study.cpp; the force jumps at touch and separation
+  /// make the integrator first order in dt).
+  static constexpr int steps_per_half_period = 500;
+
   /// δ_eq = (N_c / k_n)^{2/3} (SI 1).
   Scalar equilibrium_overlap() const noexcept {
     using std::cbrt;
@@ -214,14 +220,15 @@ class dmt_hertz {
 
   /// Explicit time step: the rule of docs/models.md applied at δ* = max_overlap(m, v), the
   /// deepest overlap of a collision at the characteristic speed v (with v = 0, the overshoot of a
-  /// pair falling into the well from rest, (5/2)^{2/3} δ_eq): dt = min(t_el/50, 0.1/γ_rate),
+  /// pair falling into the well from rest, (5/2)^{2/3} δ_eq): dt = min(t_el/N, 0.1/γ_rate),
   /// t_el = π sqrt(m_eff / ((3/2) k_n sqrt(δ*))), γ_rate = γ_n sqrt(δ*). Needs v > 0 when N_c = 0.
   Scalar recommended_time_step(Scalar particle_mass,
                                Scalar characteristic_velocity = Scalar(0)) const noexcept {
     using std::sqrt;
     const Scalar d = max_overlap(particle_mass, characteristic_velocity);
     return detail::explicit_time_step(stiffness_at(d), particle_mass / Scalar(2),
-                                      p_.damping * sqrt(d));
+                                      p_.damping * sqrt(d),
+                                      steps_per_half_period);
   }
 
  private:

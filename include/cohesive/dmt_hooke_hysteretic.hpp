@@ -169,6 +169,12 @@ class dmt_hooke_hysteretic {
 
   // ---- closed-form analysis ------------------------------------------------------------
 
+  /// Velocity-Verlet steps per elastic half period t_el in `recommended_time_step`: the smallest
+  /// N for which restitution and critical velocity are within 1 percent in the study of
+  /// docs/collision.md (benchmarks/timestep_study.cpp; the force jumps at touch and separation
+  /// make the integrator first order in dt).
+  static constexpr int steps_per_half_period = 100;
+
   /// δ_min = δ_max − N_c/(k'_n − k_n): where unloading from δ_max reaches the adhesive line
   /// (SI 2; negative when the contact breaks first, δ_max < N_c/(k'_n − k_n)).
   Scalar minimum_overlap(Scalar max_overlap) const noexcept {
@@ -261,11 +267,12 @@ class dmt_hooke_hysteretic {
   /// Largest stiffness the law presents: k'_n.
   Scalar max_stiffness() const noexcept { return p_.unloading_stiffness; }
 
-  /// Explicit time step: dt = min(t_el/50, 0.1/γ_n), t_el = π sqrt(m_eff/k'_n) (docs/models.md).
+  /// Explicit time step: dt = min(t_el/N, 0.1/γ_n), t_el = π sqrt(m_eff/k'_n) (docs/models.md).
   Scalar recommended_time_step(Scalar particle_mass,
                                Scalar /*characteristic_velocity*/ = Scalar(0)) const noexcept {
     return detail::explicit_time_step(p_.unloading_stiffness, particle_mass / Scalar(2),
-                                      p_.damping);
+                                      p_.damping,
+                                      steps_per_half_period);
   }
 
  private:

@@ -122,6 +122,12 @@ class jkr_hooke {
 
   // ---- closed-form analysis ------------------------------------------------------------
 
+  /// Velocity-Verlet steps per elastic half period t_el in `recommended_time_step`: the smallest
+  /// N for which restitution and critical velocity are within 1 percent in the study of
+  /// docs/collision.md (benchmarks/timestep_study.cpp; the force jumps at touch and separation
+  /// make the integrator first order in dt).
+  static constexpr int steps_per_half_period = 100;
+
   /// δ_eq = 4 N_c / k_n: the overlap where the elastic force vanishes (a pair at rest).
   Scalar equilibrium_overlap() const noexcept { return Scalar(4) * p_.adhesion / p_.stiffness; }
 
@@ -196,11 +202,12 @@ class jkr_hooke {
   /// Largest stiffness the law presents, dN_el/dδ ≤ k_n (reached as δ → ∞).
   Scalar max_stiffness() const noexcept { return p_.stiffness; }
 
-  /// Explicit time step for velocity Verlet: dt = min(t_el/50, 0.1/γ_n), t_el = π sqrt(m_eff/k_n)
+  /// Explicit time step for velocity Verlet: dt = min(t_el/N, 0.1/γ_n), t_el = π sqrt(m_eff/k_n)
   /// (docs/models.md). The velocity does not enter (linear law).
   Scalar recommended_time_step(Scalar particle_mass,
                                Scalar /*characteristic_velocity*/ = Scalar(0)) const noexcept {
-    return detail::explicit_time_step(p_.stiffness, particle_mass / Scalar(2), p_.damping);
+    return detail::explicit_time_step(p_.stiffness, particle_mass / Scalar(2), p_.damping,
+                                      steps_per_half_period);
   }
 
  private:

@@ -53,20 +53,20 @@ constexpr Scalar infinity() noexcept {
   return std::numeric_limits<Scalar>::infinity();
 }
 
-/// Fraction of the elastic half period used by `recommended_time_step` (see docs/models.md).
-constexpr int steps_per_elastic_half_period = 50;
 /// Largest product γ_rate · dt allowed by `recommended_time_step`.
 constexpr long double max_damping_step = 0.1L;
 
 /// The explicit time-step rule shared by all laws (docs/models.md, "Time step"):
-/// dt = min(t_el / 50, 0.1 / γ_rate), with t_el = π sqrt(m_eff / k_max) the half period of
-/// the stiffest linear spring the law presents and γ_rate the largest velocity-relaxation rate
-/// of its dashpot.
+/// dt = min(t_el / N, 0.1 / γ_rate), with t_el = π sqrt(m_eff / k_max) the half period of the
+/// stiffest linear spring the law presents, γ_rate the largest velocity-relaxation rate of its
+/// dashpot, and N the law's steps per half period (its `steps_per_half_period`, chosen from the
+/// velocity-Verlet study of docs/collision.md so that restitution and v_c are within 1%).
 template <class Scalar>
-inline Scalar explicit_time_step(Scalar k_max, Scalar effective_mass, Scalar damping_rate) noexcept {
+inline Scalar explicit_time_step(Scalar k_max, Scalar effective_mass, Scalar damping_rate,
+                                 int steps_per_half_period) noexcept {
   using std::sqrt;
   const Scalar t_el = pi<Scalar>() * sqrt(effective_mass / k_max);
-  const Scalar dt_el = t_el / Scalar(steps_per_elastic_half_period);
+  const Scalar dt_el = t_el / Scalar(steps_per_half_period);
   if (!(damping_rate > Scalar(0))) return dt_el;
   return min(dt_el, static_cast<Scalar>(max_damping_step) / damping_rate);
 }
