@@ -15,7 +15,10 @@
 //   - time averaging: `end_frame()` after each snapshot; results are averages over the frames
 //     since the last `reset()`; the kinetic part uses the window's mean velocity per bin.
 // Storage is allocated once, at construction; add_particle, add_contact and end_frame never
-// allocate. Periodic images: pass the branch vector's image-corrected end point as x_j.
+// allocate. Periodic boundaries: with b the minimum-image branch x_i − x_j, a contact whose
+// branch crosses the period is added from both sides, add_contact(F, x_i, x_i − b) and
+// add_contact(−F, x_j, x_j + b) (the same term F ⊗ b, each half counted where it lies), because
+// the part of a segment outside the grid is dropped (docs/analysis.md; a test checks both).
 #pragma once
 
 #include <Eigen/Core>
@@ -131,7 +134,8 @@ class coarse_grained_stress {
     frames_ = 0;
   }
 
-  /// Averages of bin `b` over the frames of the window (zeros before the first frame).
+  /// Averages of bin `b` over the frames of the window (before the first `end_frame()` the sums
+  /// so far count as one frame).
   bin_result result(std::size_t b) const {
     const accumulator& a = bins_[b];
     bin_result r;

@@ -51,10 +51,12 @@ struct cohesive_mu_of_i {
             Scalar(1.31)};
   }
 
-  /// True where SI Eq. 5 is defined: C >= 0, I >= 0 and I < (1 + α C)^{1/2}.
+  /// True where SI Eq. 5 is defined: C >= 0, I >= 0, both finite, and I < (1 + α C)^{1/2}.
   bool in_domain(Scalar effective_cohesion, Scalar inertial_number) const noexcept {
     using std::sqrt;
-    return effective_cohesion >= Scalar(0) && inertial_number >= Scalar(0) &&
+    using std::isfinite;
+    return isfinite(effective_cohesion) && isfinite(inertial_number) &&
+           effective_cohesion >= Scalar(0) && inertial_number >= Scalar(0) &&
            inertial_number < sqrt(Scalar(1) + alpha * effective_cohesion);
   }
 

@@ -46,7 +46,11 @@ Scalar effective_adhesion(Scalar adhesion, Scalar stiffness, Scalar quality_fact
       {detail::require_nonnegative_finite("effective_adhesion", "adhesion", adhesion),
        detail::require_positive_finite("effective_adhesion", "stiffness", stiffness),
        detail::require_positive("effective_adhesion", "quality_factor", quality_factor),
-       detail::require_positive_finite("effective_adhesion", "diameter", diameter)}));
+       detail::require_positive_finite("effective_adhesion", "diameter", diameter),
+       detail::require(std::isfinite(e.a), "effective_adhesion", "a", e.a, "must be finite"),
+       detail::require(std::isfinite(e.b), "effective_adhesion", "b", e.b, "must be finite"),
+       detail::require(std::isfinite(e.length_power), "effective_adhesion", "length_power",
+                       e.length_power, "must be finite")}));
   using std::pow;
   return adhesion * pow(adhesion / (stiffness * pow(diameter, e.length_power)), e.a) *
          pow(quality_factor, -e.b);
