@@ -39,13 +39,14 @@ class surface_energy {
   Scalar gamma_;
 };
 
-/// E_eff = 1 / ((1 − ν_i²)/E_i + (1 − ν_j²)/E_j) (Johnson, Contact Mechanics, Eq. 4.22).
+/// E_eff = 1 / ((1 − ν_i²)/E_i + (1 − ν_j²)/E_j) (Johnson, Contact Mechanics, Eq. 4.22); an
+/// infinite modulus is a rigid body (a wall).
 template <class Scalar>
 Scalar effective_modulus(Scalar youngs_i, Scalar poisson_i, Scalar youngs_j, Scalar poisson_j) {
   using detail::first_violation;
   detail::throw_if_invalid(first_violation(
-      {detail::require_positive_finite("effective_modulus", "youngs_i", youngs_i),
-       detail::require_positive_finite("effective_modulus", "youngs_j", youngs_j),
+      {detail::require_positive("effective_modulus", "youngs_i", youngs_i),
+       detail::require_positive("effective_modulus", "youngs_j", youngs_j),
        detail::require(poisson_i > Scalar(-1) && poisson_i < Scalar(0.5), "effective_modulus",
                        "poisson_i", poisson_i, "must lie in (-1, 0.5)"),
        detail::require(poisson_j > Scalar(-1) && poisson_j < Scalar(0.5), "effective_modulus",
