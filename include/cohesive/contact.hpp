@@ -153,6 +153,11 @@ class contact {
                              detail::zero_angular<S, Dim>(), S(0)};
     if constexpr (Power) *power = power_breakdown<S>{};
     if (!(g.overlap > S(0))) {
+      // The contact breaks: the springs' energy goes with the history, counted as dissipated
+      // in this step so that Σ power dt balances the energy lost over a collision.
+      if constexpr (Power) {
+        if (dt > S(0)) release_springs(h, S(1) / dt, *power);
+      }
       h = history_type{};
       return r;
     }
@@ -204,6 +209,17 @@ class contact {
       r.torque_j -= m * g.normal;
     }
     return r;
+  }
+
+  COHESIVE_HD void release_springs(history_type& h, scalar_type per_time,
+                                   power_breakdown<scalar_type>& power) const noexcept {
+    if constexpr (!detail::is_none<Tangential> &&
+                  !std::is_empty<typename Tangential::history_type>::value)
+      power.tangential = tangential_.stored_energy(h.history_type::tangential_slot::view()) * per_time;
+    if constexpr (!detail::is_none<Rolling>)
+      power.rolling = rolling_.stored_energy(h.history_type::rolling_slot::view()) * per_time;
+    if constexpr (!detail::is_none<Twisting>)
+      power.twisting = twisting_.stored_energy(h.history_type::twisting_slot::view()) * per_time;
   }
 
   Normal normal_;

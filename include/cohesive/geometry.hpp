@@ -7,7 +7,9 @@
 //   v_c    velocity of i's material point at the contact relative to j's:
 //          v_c = v_i − v_j − (a_i ω_i + a_j ω_j) × n
 //   δ̇      = −v_c·n, > 0 while approaching;   v_t = v_c − (v_c·n) n, the sliding velocity
-//   R_eff = 1/(1/R_i + 1/R_j), m_eff = 1/(1/m_i + 1/m_j): an infinite R_j or m_j is a wall.
+//   R_eff = 1/(1/R_i + 1/R_j), m_eff = 1/(1/m_i + 1/m_j) (an infinite R_j or m_j gives R_i, m_i)
+// A flat wall is not a sphere of infinite radius at a finite centre: use `make_wall_geometry`,
+// the R_j → ∞ limit of the sphere–sphere geometry (same n, δ, δ̇, v_t and lever arm a_i).
 // In 2D (Dim = 2) positions and velocities have two components and the angular velocity is a
 // scalar (about the out-of-plane axis); ω × r = ω (−r_y, r_x).
 // Coincident centres (|x_i − x_j| = 0) give n = e_x: the result stays finite.
@@ -101,6 +103,33 @@ COHESIVE_HD contact_geometry<Scalar, Dim> make_geometry(
   g.relative_rotation = w_i - w_j;
   g.effective_radius = detail::harmonic(radius_i, radius_j);
   g.effective_mass = detail::harmonic(mass_i, mass_j);
+  return g;
+}
+
+/// Sphere i against a flat wall through `wall_point` with unit normal `wall_normal` (pointing to
+/// the side where i is), moving at `wall_velocity` without rotating: the R_j, m_j → ∞ limit of
+/// make_geometry, n = wall_normal, δ = R_i − (x_i − wall_point)·n, a_i = R_i − δ/2, a_j = 0,
+/// R_eff = R_i, m_eff = m_i. The torque on the wall is not computed (torque_j is 0).
+template <class Scalar, int Dim>
+COHESIVE_HD contact_geometry<Scalar, Dim> make_wall_geometry(
+    const vector_t<Scalar, Dim>& x_i, const vector_t<Scalar, Dim>& v_i,
+    const angular_t<Scalar, Dim>& w_i, Scalar radius_i, Scalar mass_i,
+    const vector_t<Scalar, Dim>& wall_point, const vector_t<Scalar, Dim>& wall_normal,
+    const vector_t<Scalar, Dim>& wall_velocity) noexcept {
+  using vector = vector_t<Scalar, Dim>;
+  contact_geometry<Scalar, Dim> g;
+  g.normal = wall_normal;
+  g.overlap = radius_i - (x_i - wall_point).dot(wall_normal);
+  g.arm_i = radius_i - g.overlap / Scalar(2);
+  g.arm_j = Scalar(0);
+  const angular_t<Scalar, Dim> w_arm = g.arm_i * w_i;
+  const vector vc = v_i - wall_velocity - detail::cross(w_arm, g.normal);
+  const Scalar vn = vc.dot(g.normal);
+  g.overlap_rate = -vn;
+  g.tangential_velocity = vc - vn * g.normal;
+  g.relative_rotation = w_i;
+  g.effective_radius = radius_i;
+  g.effective_mass = mass_i;
   return g;
 }
 

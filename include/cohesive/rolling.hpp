@@ -4,7 +4,8 @@
 // rolling velocity): spring–dashpot–slider on the relative rolling displacement ψ (history).
 //   v_roll = R_eff (ω_i − ω_j) × n
 //   ψ ← ψ rotated into the tangent plane (length kept);  ψ ← ψ + v_roll dt
-//   F_r = −k_r ψ − γ_r v_roll, limited to μ_r F_n,crit (ψ shortened to match when it slips)
+//   F_r = −k_r ψ − γ_r v_roll, limited to μ_r F_n,crit; on slip ψ is shortened, if it must, so
+//   that k_r |ψ| <= μ_r F_n,crit (as the tangential spring, tangential.hpp)
 //   torque on i: R_eff n × F_r;  on j: −R_eff n × F_r;  no net force.
 // Units as LAMMPS's sds (so its coefficients carry over): k_r [force/length], γ_r
 // [force·time/length] (a coefficient, NOT a rate), μ_r dimensionless. F_n,crit: coulomb.hpp.
@@ -52,6 +53,13 @@ class rolling_sds {
 
   const params& parameters() const noexcept { return p_; }
 
+  /// Elastic energy held by the rolling spring, ½ k_r |ψ|².
+  COHESIVE_HD Scalar stored_energy(const history_type& h) const noexcept {
+    Scalar s2 = Scalar(0);
+    for (int k = 0; k < Dim; ++k) s2 += h.displacement[k] * h.displacement[k];
+    return p_.stiffness * s2 / Scalar(2);
+  }
+
   /// The rolling-resistance force F_r (its torque on i is R_eff n × F_r); updates ψ. `power`
   /// receives the dissipated power −F_r·v_roll − d(½ k_r |ψ|²)/dt when asked for.
   template <bool Power = false>
@@ -71,7 +79,10 @@ class rolling_sds {
     if (f2 > f_max * f_max) {
       using std::sqrt;
       f *= f_max / sqrt(f2);
-      psi = (f_damp - f) / p_.stiffness;
+      // The slider slips: the spring keeps at most what the slider transmits, and never more
+      // than its trial stretch (so it cannot store energy that no work put in).
+      const Scalar spring_force = p_.stiffness * psi.norm();
+      if (spring_force > f_max) psi *= f_max / spring_force;
     }
     if constexpr (Power) {
       const Scalar energy_after = p_.stiffness * psi.squaredNorm() / Scalar(2);

@@ -7,8 +7,12 @@
 //      Luding 2008 Eq. 17, as LAMMPS `rotate_rescale_vec`);
 //   2. ξ ← ξ + v_t dt                          (v_t: sliding velocity at the contact point)
 //   3. F_t = −k_t ξ − m_eff γ_t v_t
-//   4. if |F_t| > μ F_n,crit: F_t ← μ F_n,crit F_t/|F_t| and ξ ← −(F_t + m_eff γ_t v_t)/k_t
-//      (the spring is shortened to what the slider transmits; Thornton et al. 2013 Eq. 18)
+//   4. if |F_t| > μ F_n,crit: F_t ← μ F_n,crit F_t/|F_t| (the slider slips), and the spring is
+//      shortened, if it must, to what the slider transmits: ξ ← ξ min(1, μ F_n,crit/(k_t |ξ|)).
+//      (LAMMPS sets ξ ← −(F_t + m_eff γ_t v_t)/k_t instead; when the dashpot alone exceeds the
+//      limit that stretches the spring far beyond μ F_n,crit/k_t, energy no work put in, which
+//      it gives back later: oblique collisions then gained energy in tests/unit/
+//      test_contact_collision.cpp. Our rule never stores more than the trial stretch.)
 // F_n,crit follows the Coulomb rule of coulomb.hpp (default Thornton's |N_el + 2 N_c|, PHYSICS.md
 // §5b). Damping follows the normal laws' convention: γ_t is a rate, the dashpot force m_eff γ_t v_t.
 // Defaults (PHYSICS.md §5b): μ = 0.5 and, for the Hookean laws, k_t = (2/7) k_n, γ_t = γ_n.
@@ -68,6 +72,14 @@ class cundall_strack {
 
   const params& parameters() const noexcept { return p_; }
 
+  /// Elastic energy held by the spring, ½ k_t |ξ|² (released, i.e. dissipated, when the contact
+  /// breaks and the history is reset).
+  COHESIVE_HD Scalar stored_energy(const history_type& h) const noexcept {
+    Scalar s2 = Scalar(0);
+    for (int k = 0; k < Dim; ++k) s2 += h.spring[k] * h.spring[k];
+    return p_.stiffness * s2 / Scalar(2);
+  }
+
   /// The tangential force on i; updates ξ. `power`, when asked for, receives the power
   /// dissipated this step: −F_t·v_t minus the rate of change of the spring energy ½ k_t |ξ|².
   template <bool Power = false>
@@ -86,7 +98,10 @@ class cundall_strack {
     if (f2 > f_max * f_max) {
       using std::sqrt;
       f *= f_max / sqrt(f2);
-      xi = (f_damp - f) / p_.stiffness;
+      // The slider slips: the spring keeps at most what the slider transmits, and never more
+      // than its trial stretch (so it cannot store energy that no work put in).
+      const Scalar spring_force = p_.stiffness * xi.norm();
+      if (spring_force > f_max) xi *= f_max / spring_force;
     }
     if constexpr (Power) {
       const Scalar energy_after = p_.stiffness * xi.squaredNorm() / Scalar(2);

@@ -73,6 +73,11 @@ class twisting_sds {
 
   const params& parameters() const noexcept { return p_; }
 
+  /// Elastic energy held by the twisting spring, ½ k_tw φ².
+  COHESIVE_HD Scalar stored_energy(const history_type& h) const noexcept {
+    return p_.stiffness * h.angle * h.angle / Scalar(2);
+  }
+
   /// The twisting torque magnitude M along n (torque on i: M n); updates φ.
   template <bool Power = false>
   COHESIVE_HD Scalar torque(const contact_geometry<Scalar, 3>& g, Scalar dt, Scalar elastic_normal,
@@ -106,6 +111,9 @@ class twisting_marshall {
       : twisting_marshall(tangential.parameters()) {}
 
   const params& parameters() const noexcept { return p_; }
+
+  /// Unknown once the contact is lost (k_tw = ½ k_t a² depends on the overlap): reported as 0.
+  COHESIVE_HD Scalar stored_energy(const history_type&) const noexcept { return Scalar(0); }
 
   template <bool Power = false>
   COHESIVE_HD Scalar torque(const contact_geometry<Scalar, 3>& g, Scalar dt, Scalar elastic_normal,

@@ -1,0 +1,38 @@
+# Examples: small programs that use only the public headers.
+#
+# laws_table        the derived quantities of the three normal laws for the paper's typical
+#                   parameters, and the CSV files behind docs/models.md (Fig. S1, Fig. S2 loop)
+# binary_collision  collisions and critical sticking velocities (docs/collision.md; needs GSL)
+# flow_analysis     effective adhesion, rheology and coarse-graining (docs/analysis.md; Eigen)
+# oblique_collision a full contact: normal, tangential and rolling parts (Eigen)
+add_executable(laws_table laws_table.cpp)
+target_link_libraries(laws_table PRIVATE cohesive::cohesive cohesive_warnings)
+
+if(TARGET cohesive::collision)
+  add_executable(binary_collision binary_collision.cpp)
+  target_link_libraries(binary_collision PRIVATE cohesive::collision cohesive_warnings)
+else()
+  message(STATUS "cohesive: GSL not found; example binary_collision skipped")
+endif()
+
+if(COHESIVE_WITH_EIGEN)
+  add_executable(flow_analysis flow_analysis.cpp)
+  target_link_libraries(flow_analysis PRIVATE cohesive::cohesive cohesive_warnings)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/oblique_collision.cpp)
+    add_executable(oblique_collision oblique_collision.cpp)
+    target_link_libraries(oblique_collision PRIVATE cohesive::cohesive cohesive_warnings)
+  endif()
+else()
+  message(STATUS "cohesive: Eigen not found; examples flow_analysis, oblique_collision skipped")
+endif()
+
+# Each example runs once in the test suite (output into the build tree).
+if(COHESIVE_BUILD_TESTS)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+  file(MAKE_DIRECTORY ${out})
+  foreach(example laws_table binary_collision flow_analysis oblique_collision)
+    if(TARGET ${example})
+      add_test(NAME smoke_example_${example} COMMAND ${example} ${out})
+    endif()
+  endforeach()
+endif()

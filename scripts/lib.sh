@@ -1,0 +1,34 @@
+# shellcheck shell=bash
+# Shared by scripts/run_example.sh, scripts/run_tests.sh and .ci/run; source it, don't run it.
+
+# ensure_packages PKG...: install the Debian packages of the list that are missing (as root, or
+# through sudo), with one `apt-get update` first. Nothing is done when all are installed.
+ensure_packages() {
+  local missing=() pkg
+  for pkg in "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed'; then
+      missing+=("$pkg")
+    fi
+  done
+  if [ "${#missing[@]}" -eq 0 ]; then
+    return 0
+  fi
+  echo "== installing missing Debian packages: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then
+      sudo=(sudo)
+    else
+      echo "error: missing packages (${missing[*]}) and not root; install them, then rerun" >&2
+      return 1
+    fi
+  fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
+    apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# build_jobs: the parallelism for builds and ctest (JOBS, else 2).
+build_jobs() {
+  echo "${JOBS:-2}"
+}

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The main job: installs the Debian packages it needs when missing, builds the examples in
+# Release and runs laws_table, which prints the derived quantities of the three normal laws for
+# the paper's typical parameters and writes the force-overlap curves (Fig. S1) and the
+# hysteretic loop (Fig. S2) as CSV files. From the repository root:
+#
+#   bash scripts/run_example.sh [OUTPUT_DIR]       (default: ./out)
+#
+# Environment: CXX (default g++), BUILD_DIR (default build-release), JOBS (default 2).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/.." && pwd)"
+# shellcheck source=lib.sh
+source "$here/lib.sh"
+
+out="${1:-./out}"
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"  # relative to where the script was called from
+build_dir="${BUILD_DIR:-build-release}"
+case "$build_dir" in /*) ;; *) build_dir="$root/$build_dir" ;; esac
+compiler="${CXX:-g++}"
+
+ensure_packages cmake make g++ libeigen3-dev libgsl-dev
+
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$compiler" \
+  -DCOHESIVE_BUILD_EXAMPLES=ON -DCOHESIVE_BUILD_TESTS=OFF -DCOHESIVE_BUILD_BENCHMARKS=OFF
+cmake --build "$build_dir" --target laws_table --parallel "$(build_jobs)"
+
+exe="$(find "$build_dir" -type f -name laws_table -perm -u+x | head -n 1)"
+if [ -z "$exe" ]; then
+  echo "run_example.sh: the laws_table executable was not found under $build_dir" >&2
+  exit 1
+fi
+"$exe" "$out"
