@@ -60,6 +60,12 @@ namespace cg_test {
 long allocations = 0;  // every operator new of the program, counted; read as differences
 }  // namespace cg_test
 
+// GCC 12 at -O2 sees the inlined malloc/free pair through these replacements and warns that
+// free is called on memory from operator new; the pairing is deliberate (both are ours).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t size) {
   ++cg_test::allocations;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -84,6 +90,9 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 namespace {
 
