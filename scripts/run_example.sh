@@ -2,7 +2,9 @@
 # The main job: installs the Debian packages it needs when missing, builds the examples in
 # Release and runs laws_table, which prints the derived quantities of the three normal laws for
 # the paper's typical parameters and writes the force-overlap curves (Fig. S1) and the
-# hysteretic loop (Fig. S2) as CSV files. From the repository root:
+# hysteretic loop (Fig. S2) as CSV files, then binary_collision: the critical sticking velocity,
+# E_c and G(Q) for the same parameters, a table of collision outcomes around v_c, and G(Q) as CSV.
+# From the repository root:
 #
 #   bash scripts/run_example.sh [OUTPUT_DIR]       (default: ./out)
 #
@@ -25,11 +27,15 @@ ensure_packages cmake make g++ libeigen3-dev libgsl-dev
 
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$compiler" \
   -DCOHESIVE_BUILD_EXAMPLES=ON -DCOHESIVE_BUILD_TESTS=OFF -DCOHESIVE_BUILD_BENCHMARKS=OFF
-cmake --build "$build_dir" --target laws_table --parallel "$(build_jobs)"
+cmake --build "$build_dir" --target laws_table binary_collision --parallel "$(build_jobs)"
 
-exe="$(find "$build_dir" -type f -name laws_table -perm -u+x | head -n 1)"
-if [ -z "$exe" ]; then
-  echo "run_example.sh: the laws_table executable was not found under $build_dir" >&2
-  exit 1
-fi
-"$exe" "$out"
+for name in laws_table binary_collision; do
+  exe="$(find "$build_dir" -type f -name "$name" -perm -u+x | head -n 1)"
+  if [ -z "$exe" ]; then
+    echo "run_example.sh: the $name executable was not found under $build_dir" >&2
+    exit 1
+  fi
+  echo
+  echo "==== $name"
+  "$exe" "$out"
+done
