@@ -60,6 +60,20 @@ namespace cg_test {
 long allocations = 0;  // every operator new of the program, counted; read as differences
 }  // namespace cg_test
 
+// AddressSanitizer replaces operator new itself (and reports our free of its allocations as a
+// mismatch): under ASan the counting replacement is left out and only Eigen's guard counts.
+#if defined(__SANITIZE_ADDRESS__)
+#define CG_TEST_COUNTING_NEW 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CG_TEST_COUNTING_NEW 0
+#endif
+#endif
+#ifndef CG_TEST_COUNTING_NEW
+#define CG_TEST_COUNTING_NEW 1
+#endif
+
+#if CG_TEST_COUNTING_NEW
 // GCC 12 at -O2 sees the inlined malloc/free pair through these replacements and warns that
 // free is called on memory from operator new; the pairing is deliberate (both are ours).
 #if defined(__GNUC__) && !defined(__clang__)
@@ -93,6 +107,7 @@ void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::f
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
+#endif  // CG_TEST_COUNTING_NEW
 
 namespace {
 
@@ -861,7 +876,12 @@ TEST_CASE("coarse_grained_stress: no heap allocation after construction", "[coar
   cg3 acc(cg3::slabs(2, 0.0, 1.0, 40, vec3::Zero(), vec3::Constant(20)));
   cg2 acc2(cg2::slabs(1, 0.0, 1.0, 40, vec2::Zero(), vec2::Constant(20)));
   const long constructed = cg_test::allocations;
+#if CG_TEST_COUNTING_NEW
   CHECK(constructed > before_construction);  // the counter works: the bins were allocated once
+#else
+  (void)before_construction;
+  (void)constructed;
+#endif
   oracle::random_source r(0xa110c);
   // Inputs prepared before the counted section.
   std::vector<vec3> x(1000), c(1000);
@@ -893,7 +913,11 @@ TEST_CASE("coarse_grained_stress: no heap allocation after construction", "[coar
   Eigen::internal::set_is_malloc_allowed(true);
   cg_test::counting_eigen_asserts = false;
   const long during = cg_test::allocations - start;
+#if CG_TEST_COUNTING_NEW
   CHECK(during == 0);
+#else
+  (void)during;
+#endif
   CHECK(cg_test::eigen_assert_failures == eigen_before);
   CHECK(std::isfinite(checksum));
 }
