@@ -4,8 +4,9 @@
 #
 #   bash fuzz/run_fuzzers.sh [SECONDS] [NAME...]      # default 10 s each, all four harnesses
 #
-# Environment: CXX (default clang++), BUILD_DIR (default build-fuzz), JOBS (parallel fuzzing
-# jobs per harness, default 1), FUZZ_ARGS (extra libFuzzer options).
+# Environment: CXX (default clang++), BUILD_DIR (default build-fuzz), JOBS (libFuzzer -fork
+# workers per harness, default 1: in-process), FUZZ_ARGS (extra libFuzzer options), STRICT=1
+# (compile with -DROBUSTNESS_STRICT: the known header limits of docs/robustness.md are not gated).
 # The corpus of each harness lives in BUILD_DIR/corpus/NAME, seeded from fuzz/corpus/NAME;
 # crash, timeout and leak artifacts go to BUILD_DIR/artifacts/NAME/. Exits non-zero if a harness
 # fails to build or finds anything; prints the executions reached per harness.
@@ -36,6 +37,8 @@ flags=(-std=c++17 -g -O1 -fno-omit-frame-pointer
        -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror
        -I"$root/include" -I"$root/tests/support" -I"$here")
 [ -n "$eigen_include" ] && flags+=(-isystem "$eigen_include")
+# STRICT=1: no gates for the known header limits (tests/support/robustness_*.hpp).
+[ "${STRICT:-0}" = 1 ] && flags+=(-DROBUSTNESS_STRICT)
 
 status=0
 summary=()

@@ -4,7 +4,8 @@
 // Both variants follow LAMMPS (`twisting sds`, `twisting marshall`; Marshall, J. Comput. Phys.
 // 228 (2009) 1541, Eqs. 29, 30, 32, 34, 44), with the twist angle φ as history:
 //   ω_tw = (ω_i − ω_j)·n;  φ ← φ + ω_tw dt;  M = −k_tw φ − γ_tw ω_tw
-//   |M| limited to μ_tw F_n,crit; when it slips φ ← −(M + γ_tw ω_tw)/k_tw
+//   |M| limited to μ_tw F_n,crit; when it slips φ ← φ min(1, μ_tw F_n,crit/(k_tw |φ|))
+//   (LAMMPS: φ ← −(M + γ_tw ω_tw)/k_tw, which stores energy on a damped slip; tangential.hpp)
 //   torque on i: M n; on j: −M n.
 // sds: k_tw [torque/rad], γ_tw [torque·time], μ_tw [length], given.
 // marshall: from the tangential spring and the contact radius a = sqrt(R_eff δ):
@@ -33,7 +34,10 @@ COHESIVE_HD inline Scalar twist_torque(Scalar k, Scalar damp, Scalar limit, Scal
   using std::fabs;
   if (fabs(m) > limit) {
     m = m > Scalar(0) ? limit : -limit;
-    angle = k > Scalar(0) ? -(m + damp * omega) / k : Scalar(0);
+    // As the tangential spring (tangential.hpp, step 4): on slip the spring keeps at most its
+    // trial twist and at most what the slider transmits, so it stores no energy no work put in.
+    const Scalar spring = k * fabs(angle);
+    if (spring > limit) angle *= limit / spring;
   }
   if constexpr (Power) {
     const Scalar energy_after = k * angle * angle / Scalar(2);

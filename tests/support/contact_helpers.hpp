@@ -153,8 +153,13 @@ struct pair_state {
   }
 };
 
+/// The geometry of the pair. A body j of infinite radius is a flat wall through x_j with normal
+/// e_x (the convention of `oblique_collision`), moving at v_j: `make_wall_geometry`.
 template <class S, int Dim>
 contact_geometry<S, Dim> geometry_of(const pair_state<S, Dim>& p) {
+  if (std::isinf(p.j.radius))
+    return cohesive::make_wall_geometry<S, Dim>(p.i.x, p.i.v, p.i.w, p.i.radius, p.i.mass, p.j.x,
+                                                vector_t<S, Dim>::UnitX(), p.j.v);
   return cohesive::make_geometry<S, Dim>(p.i.x, p.j.x, p.i.v, p.j.v, p.i.w, p.j.w, p.i.radius,
                                          p.j.radius, p.i.mass, p.j.mass);
 }
@@ -624,7 +629,8 @@ struct collision_record {
   double impact_normal_speed = 0;
 };
 
-/// Two spheres (or a sphere and a wall: `wall` gives j an infinite mass and a radius 1e3 R_i)
+/// Two spheres (or a sphere and a flat wall: `wall` makes j the plane x = 0, of infinite mass and
+/// radius, through make_wall_geometry)
 /// meeting with relative speed `speed` at `angle_deg` from the line of centres, j at rest, in
 /// the centre-of-mass frame; i may spin (about z) at `spin`. They start 4 steps before touching;
 /// the run stops at the first step after separation (δ ≤ 0 and receding) or after `max_steps`.
@@ -638,7 +644,7 @@ collision_record oblique_collision(const Contact& c, double angle_deg, double sp
   pair_state<S, Dim> p;
   p.i.radius = S(particle_radius);
   p.i.mass = S(particle_mass);
-  p.j.radius = wall ? S(1000 * particle_radius) : S(particle_radius);
+  p.j.radius = wall ? std::numeric_limits<S>::infinity() : S(particle_radius);
   p.j.mass = wall ? std::numeric_limits<S>::infinity() : S(particle_mass);
   vec u = vec::Zero();
   u[0] = static_cast<S>(-speed * std::cos(a));
@@ -648,7 +654,7 @@ collision_record oblique_collision(const Contact& c, double angle_deg, double sp
   p.j.v = wall ? vec(vec::Zero()) : vec(-(S(1) - share_i) * u);
   const S back = S(4) * static_cast<S>(dt);
   vec touch = vec::Zero();
-  touch[0] = p.i.radius + p.j.radius;
+  touch[0] = wall ? p.i.radius : p.i.radius + p.j.radius;  // i touches j (or the plane x = 0)
   p.i.x = touch - back * p.i.v;
   p.j.x = -back * p.j.v;
   if constexpr (Dim == 3) {

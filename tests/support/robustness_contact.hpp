@@ -271,7 +271,7 @@ void check_slider_impl(verdict& v, const char* part, const lvec<Dim>& xi_b, cons
   if (power_known && dt > 0) {
     const ld p_tol = e * (f_len * u_scale +
                           k * (dot<Dim>(xi_b, xi_b) + dot<Dim>(xi_a, xi_a)) / (2 * dt)) +
-                     k * rot_unc * (norm<Dim>(xi_b) + norm<Dim>(xi_a)) / dt + slack;
+                     k * rot_unc * (norm<Dim>(xi_b) + norm<Dim>(xi_a)) / dt + slack * (1 + 1 / dt);
     if (p_tol / e < N::comfortable())  // (the power's own terms representable)
       v.require(power >= -p_tol, (std::string(part) + ": negative dissipated power").c_str(),
                 power, 0, p_tol);
@@ -339,7 +339,9 @@ void check_twist_impl(verdict& v, const char* part, ld phi_b, ld omega, ld omega
   }
   const bool sticking = std::fabs(trial) + trial_tol < limit - limit_tol;
   if (power_known && dt > 0 && (sticking || c == 0 || strict_power())) {
-    const ld p_tol = e * (std::fabs(m) * omega_scale + k * (phi_b * phi_b + phi_a * phi_a) / (2 * dt)) + slack;
+    // (slack / dt: energies below the normal range carry subnormal quanta, which ÷ dt amplifies)
+    const ld p_tol = e * (std::fabs(m) * omega_scale + k * (phi_b * phi_b + phi_a * phi_a) / (2 * dt)) +
+                     slack * (1 + 1 / dt);
     if (p_tol / e < N::comfortable())
       v.require(power >= -p_tol,
                 (std::string(part) + ": twisting: negative dissipated power").c_str(), power, 0,
@@ -411,10 +413,13 @@ void check_rolling(verdict& v, const cohesive::rolling_sds<T, Dim>& part,
     const lvec<3> w = to_l<3>(g.relative_rotation);
     u = {R * (w[1] * n[2] - w[2] * n[1]), R * (w[2] * n[0] - w[0] * n[2]),
          R * (w[0] * n[1] - w[1] * n[0])};
+    // (the part forms ω × n before multiplying by R_eff: it must be representable itself)
+    if (!(norm<3>(w) * norm<3>(n) * 2 < num<T>::comfortable())) return;
     u_scale = R * norm<3>(w) * norm<3>(n) * 2;
     u_scale += 4 * R * num<T>::denorm() / num<T>::eps();  // (a subnormal ω × n component)
   } else {
     const ld w = L(g.relative_rotation);
+    if (!(std::fabs(w) * norm<2>(n) * 2 < num<T>::comfortable())) return;
     u = {-R * w * n[1], R * w * n[0]};
     u_scale = R * std::fabs(w) * norm<2>(n) + 4 * R * num<T>::denorm() / num<T>::eps();
   }

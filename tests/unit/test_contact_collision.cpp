@@ -1,5 +1,6 @@
 // Unit tests of whole contacts (contact.hpp), part 4: oblique collisions of two spheres (and of
-// a sphere with a wall: infinite mass, radius 1000 R), integrated with velocity Verlet including
+// a sphere with a flat wall, make_wall_geometry: LAMMPS's lammps#5007 was a wall), integrated
+// with velocity Verlet including
 // rotation (I = 2/5 m R², tests/support/contact_helpers.hpp `oblique_collision`) through
 // contact::evaluate, frictional and cohesive, for the three normal laws and every composition.
 //
@@ -195,7 +196,7 @@ namespace {
 
 /// ∫ power dt against the energy lost, at h and h/2; returns (error at h/2, its tolerance).
 struct integral_check {
-  double error = 0, tolerance = 0, error_with_release = 0, released = 0;
+  double error = 0, tolerance = 0, released = 0;
   bool separated = false;
 };
 
@@ -211,7 +212,6 @@ integral_check power_integral(const Contact& c, double angle, double speed, bool
   out.error = std::fabs(eb);
   out.tolerance = 2 * std::fabs(ea - eb) + 2 * 2 * crossing_error(c.normal(), b.impact_normal_speed, h / 2) +
                   1e-9 * b.initial_energy;
-  out.error_with_release = std::fabs(eb + b.released);
   out.released = b.released;
   return out;
 }
@@ -221,7 +221,7 @@ integral_check power_integral(const Contact& c, double angle, double speed, bool
 TEST_CASE("power breakdown: its integral over a collision is the energy lost",
           "[contact][collision][power]") {
   const double h = jkr_law<double>().recommended_time_step(particle_mass) / 4;
-  worst_case plain, with_release;
+  worst_case plain;
   int cases = 0;
   auto run = [&](const std::string& name, const auto& c) {
     using C = std::decay_t<decltype(c)>;
@@ -238,24 +238,21 @@ TEST_CASE("power breakdown: its integral over a collision is the energy lost",
         if (!r.separated) continue;
         ++cases;
         char where[200];
-        std::snprintf(where, sizeof where, "%s, angle %g, %s: |Σ P dt − ΔE| %.4g, springs' energy dropped at separation %.4g",
+        std::snprintf(where, sizeof where, "%s, angle %g, %s: |Σ P dt − ΔE| %.4g, springs' energy released at separation %.4g",
                       name.c_str(), angle, wall ? "wall" : "two spheres", r.error, r.released);
         plain.update(r.error, r.tolerance, [&] { return std::string(where); });
-        with_release.update(r.error_with_release, r.tolerance, [&] { return std::string(where); });
       }
   };
   for_each_composition<3>(jkr_law<double>(), "jkr_hooke", run);
   for_each_composition<3>(dmt_law<double>(), "dmt_hertz", run);
   for_each_composition<3>(hysteretic_law<double>(), "dmt_hooke_hysteretic", run);
   plain.report("Σ P dt = ΔE");
-  with_release.report("Σ P dt + released = ΔE");
   CHECK(cases >= 30);
   // The identity as the breakdown promises it: the step in which the contact breaks reports the
   // energy left in the springs (dropped with the history) as dissipated (contact.hpp), so
   // Σ power dt equals the energy lost to the discretisation error.
   INFO("Σ power dt vs energy lost: " << plain.where);
   CHECK(plain.ok());
-  (void)with_release;
 }
 
 TEST_CASE("oblique collision in 2D: the same bound", "[contact][collision][energy]") {

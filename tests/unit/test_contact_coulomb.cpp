@@ -217,7 +217,8 @@ void check_bounds(const std::string& name, const C& c, random_source& rng, int s
           const double limit = mu_w * crit_w;
           if (std::fabs(m) > limit) {
             m = m > 0 ? limit : -limit;
-            phi = -(m + g_w * omega_tw) / k_w;
+            // the twist spring keeps at most what the slider transmits (twisting.hpp)
+            if (k_w * std::fabs(phi) > limit) phi *= limit / (k_w * std::fabs(phi));
           }
           // (marshall: k_tw, γ_tw and the limit are recomputed here from a = sqrt(R_eff δ), each a
           // few roundings away from the header's)
@@ -335,14 +336,15 @@ TEST_CASE("Coulomb bounds and history invariants at every call, 2D", "[contact][
 }
 
 TEST_CASE("power breakdown: every term is non-negative at every call", "[contact][power]") {
-  // The parts as configured for the paper (damped springs): fails, see the report in
-  // docs/contact.md ("Known issues"): on a slip step with a damped spring the spring is reset to
-  // ξ = −(F_t + m_eff γ_t v_t)/k_t, which stores energy no work paid for once the dashpot force
-  // alone exceeds μ F_crit.
+  // A slip rule that resets the spring to −(F + dashpot)/k (LAMMPS's) stores energy no work paid
+  // for once the dashpot alone exceeds the limit, and shows here as a negative term; the
+  // paper-typical dampings reach that regime in the tangential and rolling parts, the heavier
+  // ones (x 20) in the twisting parts too (γ_tw |ω_tw| > μ_tw F_crit).
   // (The Coulomb rule does not matter here: Thornton's only.)
   const auto thornton = {coulomb_limit::thornton};
   SECTION("3D, damped springs") { check_bounds_all<3, double>(66, true, 1.0, thornton); }
   SECTION("2D, damped springs") { check_bounds_all<2, double>(67, true, 1.0, thornton); }
+  SECTION("3D, heavily damped springs (x 20)") { check_bounds_all<3, double>(70, true, 20.0, thornton); }
   // Without tangential, rolling and twisting damping (the normal laws keep theirs) every term is
   // non-negative: the slip rule alone is energy-consistent.
   SECTION("3D, undamped springs") { check_bounds_all<3, double>(68, true, 0.0, thornton); }
