@@ -54,14 +54,15 @@ template <class T>
 void compare(robustness::verdict& v, T batch, T scalar, ld scale, std::size_t i, T d, T rate,
              T mass, T d0, int ulps = 8) {
   if (robustness::same(batch, scalar)) return;
+  const ld tol = ulps * robustness::num<T>::eps() * scale + 16 * robustness::num<T>::denorm();
+  if (std::fabs(L(batch) - L(scalar)) <= tol) return;
   char text[256];
   std::snprintf(text, sizeof text, "contact %zu of δ = %.17Lg, δ̇ = %.17Lg, m = %.17Lg, δ0 = %.17Lg: ",
                 i, L(d), L(rate), L(mass), L(d0));
-  v.set_context(v.context() + text);
-  v.require(std::fabs(L(batch) - L(scalar)) <=
-                ulps * robustness::num<T>::eps() * scale + 16 * robustness::num<T>::denorm(),
-            "batch_force differs from the scalar kernel", L(batch), L(scalar),
-            ulps * robustness::num<T>::eps() * scale);
+  const std::string saved = v.context();
+  v.set_context(saved + text);
+  v.require(false, "batch_force differs from the scalar kernel", L(batch), L(scalar), tol);
+  v.set_context(saved);
 }
 
 template <class T>

@@ -138,19 +138,6 @@ bool squares_representable(ld x) {
 #endif
 }
 
-/// F10 (docs/robustness.md): twisting (twisting.hpp) still sets the angle after a slip to
-/// −(M + γ ω)/k, so that the spring holds the dashpot's torque too: with a dashpot its energy
-/// can rise while the part slides (when the limit drops, or at a first sliding step) and the power
-/// reported is then negative. (tangential.hpp and rolling.hpp were changed to a rule that never
-/// lengthens the spring.) The twisting power of a sliding part with a dashpot is not checked.
-constexpr bool strict_power() {
-#ifdef ROBUSTNESS_STRICT
-  return true;
-#else
-  return false;
-#endif
-}
-
 /// One spring–dashpot–slider step (tangential or rolling), mirrored in long double:
 /// spring ξ_b before, velocity u, stiffness k, dashpot force −c u, limit f_max.
 /// Checks the part's output force f and spring ξ_a against it.
@@ -330,15 +317,23 @@ void check_twist_impl(verdict& v, const char* part, ld phi_b, ld omega, ld omega
   } else if (std::fabs(trial) + trial_tol < limit - limit_tol) {
     v.near(m, trial, trial_tol, (std::string(part) + ": twisting sticks but M ≠ −k φ − c ω").c_str());
   }
-  if (k > 4 * N::tiny()) {  // (a spring stiffness below the normal range may round to 0 in T)
-    const ld back = m + k * phi_a + c * omega;
-    const ld back_tol = e * (std::fabs(m) + k * std::fabs(phi_a) + c * omega_scale) + trial_tol + slack;
-    v.require(std::fabs(back) <= back_tol,
-              (std::string(part) + ": twist angle in the history inconsistent with M").c_str(),
-              back, 0, back_tol);
-  }
+  // The angle left behind (twisting.hpp): sticking, the trial twist φ_t; sliding, φ_t shortened
+  // so that k |φ_a| ≤ limit, never lengthened.
   const bool sticking = std::fabs(trial) + trial_tol < limit - limit_tol;
-  if (power_known && dt > 0 && (sticking || c == 0 || strict_power())) {
+  const bool sliding = std::fabs(trial) - trial_tol > limit + limit_tol;
+  if (k > 4 * N::tiny()) {  // (a spring stiffness below the normal range may round to 0 in T)
+    const ld phi_tol = e * (std::fabs(phi_b) + omega_scale * std::fabs(dt) + std::fabs(phi_t)) + slack / k;
+    ld expected = phi_t;
+    if (sliding && k * std::fabs(phi_t) > limit) expected = phi_t * (limit / (k * std::fabs(phi_t)));
+    if (sticking || sliding)
+      v.require(std::fabs(phi_a - expected) <= phi_tol,
+                (std::string(part) + ": twist angle in the history is not the rule's").c_str(),
+                phi_a, expected, phi_tol);
+    v.require(std::fabs(phi_a) <= std::fabs(phi_t) + phi_tol,
+              (std::string(part) + ": the twist spring was lengthened beyond its trial").c_str(),
+              phi_a, phi_t, phi_tol);
+  }
+  if (power_known && dt > 0) {
     // (slack / dt: energies below the normal range carry subnormal quanta, which ÷ dt amplifies)
     const ld p_tol = e * (std::fabs(m) * omega_scale + k * (phi_b * phi_b + phi_a * phi_a) / (2 * dt)) +
                      slack * (1 + 1 / dt);
