@@ -5,6 +5,8 @@
 # binary_collision  collisions and critical sticking velocities (docs/collision.md; needs GSL)
 # flow_analysis     effective adhesion, rheology and coarse-graining (docs/analysis.md; Eigen)
 # oblique_collision a full contact: normal, tangential and rolling parts (Eigen)
+# mini_dem/         a small DEM host: a 2D/3D cohesive layer on a rough incline (Eigen;
+#                   docs/embedding.md), with its own smoke test
 add_executable(laws_table laws_table.cpp)
 target_link_libraries(laws_table PRIVATE cohesive::cohesive cohesive_warnings)
 
@@ -22,6 +24,8 @@ if(COHESIVE_WITH_EIGEN)
     add_executable(oblique_collision oblique_collision.cpp)
     target_link_libraries(oblique_collision PRIVATE cohesive::cohesive cohesive_warnings)
   endif()
+  # mini_dem: a small DEM host (2D/3D cohesive incline) and its smoke test (docs/embedding.md)
+  add_subdirectory(mini_dem)
 else()
   message(STATUS "cohesive: Eigen not found; examples flow_analysis, oblique_collision skipped")
 endif()
