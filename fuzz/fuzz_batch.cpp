@@ -35,21 +35,7 @@ std::unique_ptr<T[]> block(std::size_t n) {
 
 /// Batch and scalar agree: equal, both NaN, or within the rounding of the terms (the compiler
 /// may contract differently); for finite inputs whose terms are representable.
-/// F6 (docs/robustness.md): Eigen 3.4's psqrt<Packet4f> (and Packet8f, Packet16f) is, under its
-/// default EIGEN_FAST_MATH, an rsqrt estimate refined by one Newton step: a few ulps off the
-/// correctly rounded square root, 0 for a subnormal argument and NaN for +inf. So the float
-/// batch of the two laws with a square root agrees with the scalar kernel to 32 ulps of the term
-/// scale rather than 8, and not at all for a subnormal or infinite overlap.
-template <class Law>
-constexpr bool fast_float_sqrt() {
-#ifdef ROBUSTNESS_STRICT
-  return false;
-#else
-  return std::is_same<typename Law::scalar_type, float>::value &&
-         !robustness::law_traits<Law>::stateful;
-#endif
-}
-
+/// (F6, Eigen's inexact float psqrt, and F1, the JKR root, are fixed in batch.hpp: no gates.)
 template <class T>
 void compare(robustness::verdict& v, T batch, T scalar, ld scale, std::size_t i, T d, T rate,
              T mass, T d0, int ulps = 8) {
@@ -134,9 +120,8 @@ void run(byte_source& in) {
       for (std::size_t i = 0; i < n; ++i) {
         const T f = law.force(d[i], rate[i], mass[i]);
         const robustness::reference r = robustness::reference_of(law, d[i], rate[i], mass[i]);
-        if (fast_float_sqrt<Law>() && d[i] > T(0) && !std::isnormal(d[i])) continue;  // F6
         compare(v, out[i], f, r.elastic_scale + r.damping_intermediate, i, d[i], rate[i], mass[i],
-                T(0), fast_float_sqrt<Law>() ? 32 : 8);
+                T(0));
         if (!(d[i] > T(0)))
           v.require(out[i] == T(0), "δ ≤ 0 or NaN: batch must give 0", L(out[i]), 0);
       }

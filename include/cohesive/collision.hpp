@@ -560,15 +560,32 @@ double escape_margin(const Law& law, double m, double v, const collision_options
 /// velocities (which also checks whether the sticking set is one interval), then a bracketed
 /// root search (Illinois) on each switch found. `error_estimate` adds the final bracket width
 /// and the shift of the root when the collision is re-integrated 10× more loosely.
+/// Without adhesion no collision is integrated: a pair whose energy ½ m_eff δ̇² + U(δ) ≥ 0 cannot
+/// be captured, so the answer is never_sticks (v_c = 0), except for an overdamped linear law
+/// (Hookean, Q ≤ 1/(2√2)), which never returns to δ = 0: always_sticks (+inf), as `collide` says.
+/// Throws invalid_parameter for a non-positive or non-finite mass, relative tolerance or scan
+/// bound, scan_max ≤ scan_min or scan_max/scan_min beyond the range, points_per_decade < 1 or
+/// more than 1e6 scan points, or a scan whose dimensional velocities (scan bound × the law's
+/// natural velocity) are not positive and finite; collision_error when an integration fails.
 template <class Law>
 critical_velocity_result critical_velocity(const Law& law, double particle_mass,
                                            const critical_velocity_options& options = {}) {
+  const double scan_ratio = options.scan_max / options.scan_min;
   detail::throw_if_invalid(detail::first_violation(
       {detail::require_positive_finite("critical_velocity", "particle_mass", particle_mass),
        detail::require_positive_finite("critical_velocity", "relative_tolerance",
                                        options.relative_tolerance),
        detail::require_positive_finite("critical_velocity", "scan_min", options.scan_min),
-       detail::require_positive_finite("critical_velocity", "scan_max", options.scan_max)}));
+       detail::require_positive_finite("critical_velocity", "scan_max", options.scan_max),
+       detail::require(options.scan_max > options.scan_min, "critical_velocity", "scan_max",
+                       options.scan_max, "must exceed scan_min"),
+       detail::require(std::isfinite(scan_ratio), "critical_velocity", "scan_max",
+                       options.scan_max, "must be within the range of double times scan_min"),
+       detail::require(options.points_per_decade >= 1, "critical_velocity", "points_per_decade",
+                       options.points_per_decade, "must be at least 1"),
+       detail::require(!(std::log10(scan_ratio) * options.points_per_decade > 1e6),
+                       "critical_velocity", "points_per_decade", options.points_per_decade,
+                       "must give at most 1e6 scan points over log10(scan_max/scan_min) decades")}));
   critical_velocity_result res;
   collision_options co;
   co.stepper = options.stepper;
@@ -578,13 +595,14 @@ critical_velocity_result critical_velocity(const Law& law, double particle_mass,
 
   const double nc = detail::adhesion_of(law);
   if (!(nc > 0)) {
-    // No adhesion: the Hookean laws are scale-free in v (one collision decides); the Hertzian
-    // law never sticks at low speed. Either way no finite threshold at low speed exists.
-    const double v = 1.0;
-    const collision_outcome r = collide(law, particle_mass, v, co);
-    res.collisions = 1;
-    res.value = r.stuck ? std::numeric_limits<double>::infinity() : 0.0;
-    res.regime = r.stuck ? sticking_regime::always_sticks : sticking_regime::never_sticks;
+    // No adhesion: E = ½ m_eff δ̇² + U(δ) ≥ 0 with U ≥ 0, so no pair is captured at any speed;
+    // only the overdamped linear oscillator never returns to δ = 0 (collide's own shortcut).
+    // (A single probe collision would misreport a heavily damped Hertzian pair, whose slow
+    // creep back to δ = 0 can outlast max_time.)
+    const bool stuck = detail::is_overdamped_linear(law, particle_mass);
+    res.collisions = 0;
+    res.value = stuck ? std::numeric_limits<double>::infinity() : 0.0;
+    res.regime = stuck ? sticking_regime::always_sticks : sticking_regime::never_sticks;
     res.natural_velocity = 0;
     return res;
   }
@@ -593,7 +611,14 @@ critical_velocity_result critical_velocity(const Law& law, double particle_mass,
   res.natural_velocity = v0;
   res.scan_min = options.scan_min * v0;
   res.scan_max = options.scan_max * v0;
-  const double decades = std::log10(options.scan_max / options.scan_min);
+  detail::throw_if_invalid(detail::first_violation(
+      {detail::require(res.scan_min > 0 && std::isfinite(res.scan_min), "critical_velocity",
+                       "scan_min", options.scan_min,
+                       "times the natural velocity of the law must be positive and finite"),
+       detail::require(res.scan_max > 0 && std::isfinite(res.scan_max), "critical_velocity",
+                       "scan_max", options.scan_max,
+                       "times the natural velocity of the law must be positive and finite")}));
+  const double decades = std::log10(scan_ratio);
   const int n = std::max(2, static_cast<int>(std::ceil(decades * options.points_per_decade)) + 1);
   std::vector<double> vs(static_cast<std::size_t>(n)), gs(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {

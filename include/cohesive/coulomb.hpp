@@ -37,15 +37,72 @@ COHESIVE_HD inline Scalar critical_normal_force(coulomb_limit rule, Scalar elast
 
 /// v with its component along the unit normal n removed, rescaled to keep |v| (LAMMPS
 /// `rotate_rescale_vec`; Luding 2008 Eq. 17): brings a spring into the current tangent plane.
+/// The lengths are stable_norm's (math.hpp): no overflow or underflow of |v|² or |p|² (float
+/// beyond 1.8e19 or below 1.1e-19); bit for bit the plain formula p sqrt(|v|²/|p|²) otherwise.
+/// Zero when v lies along n (or is zero).
 template <class Vector>
 COHESIVE_HD inline Vector rotate_into_plane(const Vector& v, const Vector& n) noexcept {
   using S = typename Vector::Scalar;
   const Vector p = v - v.dot(n) * n;
   const S old_len2 = v.squaredNorm();
   const S new_len2 = p.squaredNorm();
-  if (!(new_len2 > S(0))) return Vector::Zero();
   using std::sqrt;
-  return p * sqrt(old_len2 / new_len2);
+  if (old_len2 < square_range<S>::huge() && new_len2 > square_range<S>::tiny()) {
+    const S ratio2 = old_len2 / new_len2;
+    if (ratio2 < square_range<S>::huge()) return p * sqrt(ratio2);
+  }
+  const S new_len = stable_norm(p);
+  if (!(new_len > S(0))) return Vector::Zero();
+  return (p / new_len) * stable_norm(v);  // the unit direction times the old length
+}
+
+/// ½ k |v|², the energy of a spring of stiffness k stretched by v: bit for bit k |v|²/2 when |v|²
+/// lies in square_range, else (k |v|) |v| / 2 with the stable |v|, finite wherever the energy is.
+template <class Vector>
+COHESIVE_HD inline typename Vector::Scalar spring_energy(typename Vector::Scalar k,
+                                                         const Vector& v) noexcept {
+  using S = typename Vector::Scalar;
+  const S sum = v.squaredNorm();
+  if (sum > square_range<S>::tiny() && sum < square_range<S>::huge()) return k * sum / S(2);
+  const S len = stable_norm(v);
+  return k * len * len / S(2);
+}
+
+/// The Coulomb slider: when |f| > f_max, f becomes f_max f/|f| (its direction kept; returns true,
+/// "it slips"); otherwise f is left as it is (false). |f| is stable_norm's, so the cap holds for
+/// forces whose squares under- or overflow (float |f| below 1.1e-19 or above 1.8e19); in the
+/// common case the result is bit for bit f (f_max/|f|). An infinite component gives f_max along
+/// the infinite components; a NaN component is left to propagate (no slip detected).
+template <class Vector>
+COHESIVE_HD inline bool coulomb_cap(Vector& f, typename Vector::Scalar f_max) noexcept {
+  using S = typename Vector::Scalar;
+  using std::sqrt;
+  // The common case: |f|² and f_max² representable; compare squares (no square root when the
+  // slider sticks), scale by f_max/|f| when it slips.
+  const S sum = f.squaredNorm(), f_max2 = f_max * f_max;
+  if (sum > square_range<S>::tiny() && sum < square_range<S>::huge() &&
+      f_max2 < square_range<S>::huge() && (f_max2 > square_range<S>::tiny() || f_max == S(0))) {
+    if (!(sum > f_max2)) return false;
+    f *= f_max / sqrt(sum);
+    return true;
+  }
+  const S len = stable_norm(f);
+  if (!(len > f_max)) return false;
+  const S ratio = f_max / len;
+  if (len < square_range<S>::huge() && ratio > square_range<S>::tiny()) {
+    f *= ratio;
+    return true;
+  }
+  if (len + len == len) {  // an infinite component: the direction of the infinite part
+    for (int k = 0; k < int(f.size()); ++k) {
+      const bool infinite = f[k] != S(0) && f[k] + f[k] == f[k];
+      f[k] = infinite ? (f[k] > S(0) ? S(1) : S(-1)) : S(0);
+    }
+    f *= f_max / stable_norm(f);
+    return true;
+  }
+  f = (f / len) * f_max;  // unit vector first: neither product leaves the range needlessly
+  return true;
 }
 
 }  // namespace detail

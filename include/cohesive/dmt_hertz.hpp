@@ -17,6 +17,14 @@
 //                    t_c = (4/5) B(2/5, 1/2) δ_max / v ≈ 2.9432 δ_max / v
 //   Material form    k_n = (4/3) E_eff sqrt(R_eff), N_c = 4πγR_eff, γ_n = η_n0 sqrt(R_eff): LAMMPS
 //                    `pair_style granular dmt ... damping viscoelastic` (γ per surface).
+//
+// Out of domain (docs/robustness.md): the kernels are total: δ ≤ 0 or NaN gives exactly 0,
+// δ = +inf gives +inf, and a finite input never gives NaN where the true force is representable
+// (beyond the range ±inf; the dashpot's partial products are plain products). Parameters are
+// validated at construction (errors.hpp). The analysis members do not validate: they assume a
+// particle mass m > 0 and give NaN for m < 0 or NaN, +inf for Q and ω at m = 0; a negative
+// impact speed counts as its magnitude (contact_time: +inf for v ≤ 0); with N_c = 0 the
+// linearisation has no frequency (Q = +inf) and recommended_time_step needs v > 0 (+inf at 0).
 #pragma once
 
 #include <cmath>
@@ -56,7 +64,8 @@ class dmt_hertz {
       : dmt_hertz(params{stiffness, adhesion, damping}) {}
 
   /// γ_n = sqrt(3) k_n^{2/3} / (Q m^{1/2} N_c^{1/6}) (SI 1). A finite Q needs N_c > 0 (the
-  /// linearisation about δ_eq = 0 has no frequency); Q = +∞ gives γ_n = 0.
+  /// linearisation about δ_eq = 0 has no frequency); Q = +∞ gives γ_n = 0. Throws
+  /// invalid_parameter naming `quality_factor` when the derived γ_n is beyond the range.
   static dmt_hertz from_quality_factor(Scalar stiffness, Scalar adhesion, Scalar quality_factor,
                                        Scalar particle_mass) {
     detail::throw_if_invalid(detail::first_violation(
@@ -66,8 +75,11 @@ class dmt_hertz {
          detail::require(std::isinf(quality_factor) || adhesion > Scalar(0), "dmt_hertz",
                          "adhesion", adhesion, "must be positive for a finite quality_factor")}));
     if (std::isinf(quality_factor)) return dmt_hertz(stiffness, adhesion, Scalar(0));
-    return dmt_hertz(stiffness, adhesion,
-                     damping_rate(stiffness, adhesion, quality_factor, particle_mass));
+    const Scalar damping = damping_rate(stiffness, adhesion, quality_factor, particle_mass);
+    detail::throw_if_invalid(detail::require_derived_finite(
+        "dmt_hertz", "quality_factor", quality_factor, damping,
+        "gives a damping rate sqrt(3) k_n^{2/3}/(Q m^{1/2} N_c^{1/6}) beyond the range of the type"));
+    return dmt_hertz(stiffness, adhesion, damping);
   }
 
   /// The law of LAMMPS's `dmt` model with `damping viscoelastic`: k_n = (4/3) E_eff sqrt(R_eff),
@@ -103,15 +115,19 @@ class dmt_hertz {
     return s * (p_.stiffness * overlap + effective_mass * p_.damping * overlap_rate) - p_.adhesion;
   }
 
-  /// The same force split into elastic and viscous parts (all zero for δ ≤ 0).
+  /// The same force split into elastic and viscous parts (all zero for δ ≤ 0): total = elastic +
+  /// damping exactly, and total = force() to rounding wherever both parts are representable
+  /// (the partial products are force()'s: s (k_n δ) and s ((m_eff γ_n) δ̇)).
   COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
                                                      Scalar effective_mass,
                                                      history_type& /*h*/) const noexcept {
     if (!(overlap > Scalar(0))) return {Scalar(0), Scalar(0), Scalar(0)};
     using std::sqrt;
     const Scalar s = sqrt(overlap);
-    const Scalar el = p_.stiffness * overlap * s - p_.adhesion;
-    const Scalar damp = s * effective_mass * p_.damping * overlap_rate;
+    // The same groupings as force(): s (k δ) and s ((m_eff γ_n) δ̇), so that a partial product
+    // that overflows here overflows there too.
+    const Scalar el = s * (p_.stiffness * overlap) - p_.adhesion;
+    const Scalar damp = s * (effective_mass * p_.damping * overlap_rate);
     return {el + damp, el, damp};
   }
 

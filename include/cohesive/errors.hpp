@@ -87,6 +87,15 @@ parameter_check require(bool ok, const char* law, const char* field, Scalar v,
   return {law, field, static_cast<long double>(v), rule};
 }
 
+/// A factory's derived parameter (`derived`, computed from the caller's `field` = `v`) must be
+/// finite: otherwise the violation names the argument the caller passed, not the derived one.
+template <class Scalar>
+parameter_check require_derived_finite(const char* law, const char* field, Scalar v,
+                                       Scalar derived, const char* rule) noexcept {
+  if (std::isfinite(derived)) return {};
+  return {law, field, static_cast<long double>(v), rule};
+}
+
 /// First violation of a list of checks, or an empty check.
 inline parameter_check first_violation(std::initializer_list<parameter_check> checks) noexcept {
   for (const parameter_check& c : checks)

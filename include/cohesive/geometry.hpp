@@ -12,7 +12,12 @@
 // the R_j → ∞ limit of the sphere–sphere geometry (same n, δ, δ̇, v_t and lever arm a_i).
 // In 2D (Dim = 2) positions and velocities have two components and the angular velocity is a
 // scalar (about the out-of-plane axis); ω × r = ω (−r_y, r_x).
-// Coincident centres (|x_i − x_j| = 0) give n = e_x: the result stays finite.
+// Coincident centres (|x_i − x_j| = 0) give n = e_x: the result stays finite. The distance is
+// computed without squaring overflow or underflow (detail::stable_norm), so centres up to the
+// type's range apart (float: 3.4e38, not 1.8e19) or as close as its subnormals are resolved.
+// Out of domain: a non-finite position, velocity, radius or mass gives a non-finite geometry
+// (no trap, no exception); a zero or negative radius or mass is not checked (R_eff, m_eff are
+// then meaningless).
 #pragma once
 
 #include <Eigen/Core>
@@ -53,10 +58,17 @@ COHESIVE_HD inline angular_t<Scalar, Dim> zero_angular() noexcept {
   if constexpr (Dim == 3) return vector_t<Scalar, 3>::Zero();
   else return Scalar(0);
 }
-/// 1/(1/a + 1/b), exact for a wall (b = +∞).
+/// 1/(1/a + 1/b) for a, b > 0, with one division: lo·(hi/(lo + hi)), lo the smaller
+/// (symmetric in a and b bit for bit; hi/(lo + hi) ≤ 1: nothing overflows unless lo + hi does).
+/// An infinite b (or a) gives the other one; a NaN gives NaN.
 template <class Scalar>
 COHESIVE_HD constexpr Scalar harmonic(Scalar a, Scalar b) noexcept {
-  return Scalar(1) / (Scalar(1) / a + Scalar(1) / b);
+  const bool a_smaller = a < b;
+  const Scalar lo = a_smaller ? a : b, hi = a_smaller ? b : a;
+  const Scalar h = lo * (hi / (lo + hi));  // NaN if a or b is NaN (lo + hi holds both)
+  const bool a_infinite = a > Scalar(0) && !(a - a == Scalar(0));
+  const bool b_infinite = b > Scalar(0) && !(b - b == Scalar(0));
+  return b_infinite ? a : (a_infinite ? b : h);
 }
 
 }  // namespace detail
@@ -82,7 +94,7 @@ struct contact_geometry {
 
 /// The geometry of spheres i and j from Eigen vectors.
 template <class Scalar, int Dim>
-COHESIVE_HD contact_geometry<Scalar, Dim> make_geometry(
+COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> make_geometry(
     const vector_t<Scalar, Dim>& x_i, const vector_t<Scalar, Dim>& x_j,
     const vector_t<Scalar, Dim>& v_i, const vector_t<Scalar, Dim>& v_j,
     const angular_t<Scalar, Dim>& w_i, const angular_t<Scalar, Dim>& w_j, Scalar radius_i,
@@ -90,8 +102,10 @@ COHESIVE_HD contact_geometry<Scalar, Dim> make_geometry(
   using vector = vector_t<Scalar, Dim>;
   contact_geometry<Scalar, Dim> g;
   const vector d = x_i - x_j;
-  const Scalar r = d.norm();
-  g.normal = r > Scalar(0) ? vector(d / r) : vector(vector::UnitX());
+  const Scalar r = detail::stable_norm(d);  // |d| without overflow of |d|² (math.hpp)
+  // One division for all components (for tiny r, where 1/r could overflow, d/r).
+  if (r > detail::square_range<Scalar>::tiny()) g.normal = d * (Scalar(1) / r);
+  else g.normal = r > Scalar(0) ? vector(d / r) : vector(vector::UnitX());
   g.overlap = radius_i + radius_j - r;
   g.arm_i = radius_i - g.overlap / Scalar(2);
   g.arm_j = radius_j - g.overlap / Scalar(2);
@@ -111,7 +125,7 @@ COHESIVE_HD contact_geometry<Scalar, Dim> make_geometry(
 /// make_geometry, n = wall_normal, δ = R_i − (x_i − wall_point)·n, a_i = R_i − δ/2, a_j = 0,
 /// R_eff = R_i, m_eff = m_i. The torque on the wall is not computed (torque_j is 0).
 template <class Scalar, int Dim>
-COHESIVE_HD contact_geometry<Scalar, Dim> make_wall_geometry(
+COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> make_wall_geometry(
     const vector_t<Scalar, Dim>& x_i, const vector_t<Scalar, Dim>& v_i,
     const angular_t<Scalar, Dim>& w_i, Scalar radius_i, Scalar mass_i,
     const vector_t<Scalar, Dim>& wall_point, const vector_t<Scalar, Dim>& wall_normal,
@@ -136,7 +150,7 @@ COHESIVE_HD contact_geometry<Scalar, Dim> make_wall_geometry(
 /// The same from plain arrays (a host with its own vector type calls this without copying):
 /// x, v point to Dim scalars, w to 3 scalars in 3D and 1 in 2D.
 template <int Dim, class Scalar>
-COHESIVE_HD contact_geometry<Scalar, Dim> make_geometry(const Scalar* x_i, const Scalar* x_j,
+COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> make_geometry(const Scalar* x_i, const Scalar* x_j,
                                                         const Scalar* v_i, const Scalar* v_j,
                                                         const Scalar* w_i, const Scalar* w_j,
                                                         Scalar radius_i, Scalar radius_j,

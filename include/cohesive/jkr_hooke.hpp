@@ -15,6 +15,13 @@
 //                    (m_eff = m/2), as the paper and SI Eq. 6 write it
 //   N_c → 0          linear spring–dashpot: ω_0² = k_n/m_eff = 2 k_n/m,
 //                    e = exp(−π / sqrt(8 Q² − 1)), overdamped for Q ≤ 1/(2√2)
+//
+// Out of domain (docs/robustness.md): the kernels are total: δ ≤ 0 or NaN gives exactly 0,
+// δ = +inf gives +inf, and a finite input never gives NaN where the true force is representable
+// (beyond the range the force is ±inf; the dashpot m_eff γ_n δ̇ is a plain product). Parameters
+// are validated at construction (errors.hpp). The analysis members do not validate: they assume
+// a particle mass m > 0 and give NaN for m < 0 or NaN (Q, ω, dt, e, t_c, δ_max), +inf for Q and
+// ω at m = 0, dt = 0, e = 1, t_c = 0; a negative impact speed counts as its magnitude.
 #pragma once
 
 #include <cmath>
@@ -54,21 +61,30 @@ class jkr_hooke {
   explicit jkr_hooke(const params& p) : p_(p) {
     detail::throw_if_invalid(check(p));
     using std::sqrt;
-    root_ = Scalar(2) * sqrt(p.adhesion) * sqrt(p.stiffness);  // sqrt(4 N_c k_n) without overflow
+    // r = sqrt(N_c k_n) = ½ sqrt(4 N_c k_n): a product of two square roots, each ≤ sqrt(max), so
+    // r never overflows (2 r, i.e. sqrt(4 N_c k_n) itself, would once N_c k_n > max²/4).
+    half_root_ = sqrt(p.adhesion) * sqrt(p.stiffness);
   }
   jkr_hooke(Scalar stiffness, Scalar adhesion, Scalar damping = Scalar(0))
       : jkr_hooke(params{stiffness, adhesion, damping}) {}
 
   /// The law whose quality factor is Q for two particles of mass m each: γ_n = sqrt(k_n/m)/Q.
-  /// Q = +∞ gives γ_n = 0.
+  /// Q = +∞ gives γ_n = 0. Throws invalid_parameter naming `quality_factor` when the derived
+  /// γ_n is beyond the range of Scalar (a tiny Q, or k_n/m overflowing).
   static jkr_hooke from_quality_factor(Scalar stiffness, Scalar adhesion, Scalar quality_factor,
                                        Scalar particle_mass) {
     detail::throw_if_invalid(detail::first_violation(
         {detail::require_positive_finite("jkr_hooke", "stiffness", stiffness),
+         detail::require_nonnegative_finite("jkr_hooke", "adhesion", adhesion),
          detail::require_positive("jkr_hooke", "quality_factor", quality_factor),
          detail::require_positive_finite("jkr_hooke", "particle_mass", particle_mass)}));
     using std::sqrt;
-    return jkr_hooke(stiffness, adhesion, sqrt(stiffness / particle_mass) / quality_factor);
+    const Scalar damping =
+        std::isinf(quality_factor) ? Scalar(0) : sqrt(stiffness / particle_mass) / quality_factor;
+    detail::throw_if_invalid(detail::require_derived_finite(
+        "jkr_hooke", "quality_factor", quality_factor, damping,
+        "gives a damping rate sqrt(k_n/m)/Q beyond the range of the type"));
+    return jkr_hooke(stiffness, adhesion, damping);
   }
 
   /// The law with its pull-off force set by JKR theory, N_c = 3πγR_eff (γ per surface; see
@@ -105,12 +121,15 @@ class jkr_hooke {
   }
 
   /// N_el(δ) = sqrt(δ) (k_n sqrt(δ) − sqrt(4 N_c k_n)), the factored form of k_n δ − sqrt(4 N_c
-  /// k_n δ) (one square root, no overflow of the product); 0 for δ ≤ 0.
+  /// k_n δ) (one square root, no overflow of the product), evaluated as 2 s (½ k_n s − r) with
+  /// s = sqrt(δ), r = sqrt(N_c k_n): the factors 2 and ½ are exact, so this is bit for bit
+  /// s (k_n s − 2 r) wherever 2 r is representable, and finite (≥ −N_c to rounding) where it is
+  /// not. 0 for δ ≤ 0 or NaN; +inf where k_n δ overflows (δ = +inf included).
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {
     if (!(overlap > Scalar(0))) return Scalar(0);
     using std::sqrt;
     const Scalar s = sqrt(overlap);
-    return s * (p_.stiffness * s - root_);
+    return Scalar(2) * (s * ((p_.stiffness * s) / Scalar(2) - half_root_));
   }
 
   // ---- parameters ----------------------------------------------------------------------
@@ -138,11 +157,14 @@ class jkr_hooke {
   Scalar pull_off_overlap() const noexcept { return p_.adhesion / p_.stiffness; }
 
   /// Work needed to pull the pair from overlap δ to δ = 0 quasi-statically: −∫_0^δ N_el = −U(δ).
+  /// δ^{3/2} ((2/3) sqrt(4 N_c k_n) − ½ k_n sqrt δ), as 2 δ^{3/2} ((2/3) r − ¼ k_n sqrt δ).
+  /// 0 for δ ≤ 0 or NaN.
   Scalar separation_work(Scalar overlap, const history_type& = {}) const noexcept {
     if (!(overlap > Scalar(0))) return Scalar(0);
     using std::sqrt;
     const Scalar s = sqrt(overlap);
-    return overlap * s * (Scalar(2) / Scalar(3) * root_ - Scalar(1) / Scalar(2) * p_.stiffness * s);
+    return Scalar(2) * (overlap * s *
+                        (Scalar(2) / Scalar(3) * half_root_ - Scalar(1) / Scalar(4) * p_.stiffness * s));
   }
 
   /// Depth of the energy well, U(0) − U(δ_eq) = (2/3) N_c δ_eq = (8/3) N_c² / k_n.
@@ -186,11 +208,15 @@ class jkr_hooke {
     using std::sqrt;
     const Scalar kinetic = particle_mass * impact_velocity * impact_velocity / Scalar(4);
     const Scalar k = p_.stiffness;
-    // g(s) = ½ k s⁴ − (2/3) root s³ − E, s = sqrt(δ); convex beyond its minimum, start above.
-    Scalar s = Scalar(4) / Scalar(3) * root_ / k + sqrt(sqrt(Scalar(2) * kinetic / k));
+    // g(s) = ½ k s⁴ − (4/3) r s³ − E, s = sqrt(δ), r = sqrt(N_c k_n); convex beyond its
+    // minimum, start above. Newton on g/(4 k), with q = r/k = sqrt(N_c/k_n): no product of k_n
+    // or r with a power of s that could overflow where δ_max itself is representable.
+    const Scalar q = half_root_ / k;
+    const Scalar e = kinetic / k;
+    Scalar s = Scalar(8) / Scalar(3) * q + sqrt(sqrt(Scalar(2) * e));
     for (int it = 0; it < 100; ++it) {
-      const Scalar g = s * s * s * (k * s / Scalar(2) - Scalar(2) / Scalar(3) * root_) - kinetic;
-      const Scalar dg = s * s * (Scalar(2) * k * s - Scalar(2) * root_);
+      const Scalar g = s * s * s * (s / Scalar(8) - q / Scalar(3)) - e / Scalar(4);
+      const Scalar dg = s * s * (s / Scalar(2) - q);
       if (!(dg > Scalar(0))) break;
       const Scalar step = g / dg;
       s -= step;
@@ -212,7 +238,7 @@ class jkr_hooke {
 
  private:
   params p_;
-  Scalar root_;  // sqrt(4 N_c k_n)
+  Scalar half_root_;  // r = sqrt(N_c) sqrt(k_n) = ½ sqrt(4 N_c k_n), always finite
 };
 
 }  // namespace cohesive

@@ -41,6 +41,38 @@ COHESIVE_HD inline Scalar sqrt_nonneg(Scalar x) noexcept {
   return sqrt(max(x, Scalar(0)));
 }
 
+/// Where a sum of squares of Scalar is safe to take a square root of: above `tiny()` no square
+/// that underflowed matters (it is below tiny() × ε), below `huge()` none overflowed. Literal
+/// powers of two (usable in device code, unlike std::numeric_limits); a type other than float
+/// uses double's bounds, which are conservative for long double.
+template <class Scalar>
+struct square_range {
+  COHESIVE_HD static constexpr Scalar tiny() noexcept { return static_cast<Scalar>(0x1p-960); }
+  COHESIVE_HD static constexpr Scalar huge() noexcept { return static_cast<Scalar>(0x1p+1000); }
+};
+template <>
+struct square_range<float> {
+  COHESIVE_HD static constexpr float tiny() noexcept { return 0x1p-100f; }
+  COHESIVE_HD static constexpr float huge() noexcept { return 0x1p+120f; }
+};
+
+/// |v| = sqrt(Σ v_k²) without under- or overflow of the squares (Blue 1978, the scaling idea of
+/// LAPACK's xNRM2): Eigen's norm() bit for bit when the squared norm lies in square_range
+/// (the common case: one comparison more), otherwise s |v/s| with s = max |v_k|. NaN if a
+/// component is NaN, +inf if one is infinite. `Vector` is an Eigen vector (the header needs no
+/// Eigen include: only the vector layer instantiates this).
+template <class Vector>
+COHESIVE_HD inline typename Vector::Scalar stable_norm(const Vector& v) noexcept {
+  using S = typename Vector::Scalar;
+  using std::sqrt;
+  const S sum = v.squaredNorm();
+  if (sum > square_range<S>::tiny() && sum < square_range<S>::huge()) return sqrt(sum);
+  if (sum != sum) return sum;  // a NaN component
+  const S scale = v.cwiseAbs().maxCoeff();
+  if (!(scale > S(0)) || scale + scale == scale) return scale;  // 0, or an infinite component
+  return scale * sqrt((v / scale).squaredNorm());
+}
+
 /// π in the precision of Scalar.
 template <class Scalar>
 COHESIVE_HD constexpr Scalar pi() noexcept {
@@ -73,20 +105,26 @@ inline Scalar explicit_time_step(Scalar k_max, Scalar effective_mass, Scalar dam
 
 /// Damped linear oscillator m_eff x'' + m_eff γ x' + k x = 0 started at x = 0 with x' = v > 0:
 /// time until x returns to 0, π / sqrt(k/m_eff − γ²/4); +∞ when critically or over-damped.
+/// NaN for a negative or NaN mass (outside the domain m_eff ≥ 0; 0 when m_eff = 0).
 template <class Scalar>
 inline Scalar linear_contact_time(Scalar k, Scalar effective_mass, Scalar damping) noexcept {
   using std::sqrt;
+  if (effective_mass < Scalar(0) || effective_mass != effective_mass)
+    return std::numeric_limits<Scalar>::quiet_NaN();
   const Scalar omega_d2 = k / effective_mass - damping * damping / Scalar(4);
   if (!(omega_d2 > Scalar(0))) return infinity<Scalar>();
   return pi<Scalar>() / sqrt(omega_d2);
 }
 
 /// Restitution of the same oscillator (separation at x = 0): exp(−π ζ / sqrt(1 − ζ²)) with
-/// ζ = γ / (2 sqrt(k/m_eff)); 0 when ζ >= 1 (the pair never separates).
+/// ζ = γ / (2 sqrt(k/m_eff)); 0 when ζ >= 1 (the pair never separates). NaN for a negative or
+/// NaN mass (outside the domain, not a plausible "overdamped" 0); 1 for m_eff = 0.
 template <class Scalar>
 inline Scalar linear_restitution(Scalar k, Scalar effective_mass, Scalar damping) noexcept {
   using std::exp;
   using std::sqrt;
+  if (effective_mass < Scalar(0) || effective_mass != effective_mass)
+    return std::numeric_limits<Scalar>::quiet_NaN();
   const Scalar zeta = damping / (Scalar(2) * sqrt(k / effective_mass));
   if (!(zeta < Scalar(1))) return Scalar(0);
   return exp(-pi<Scalar>() * zeta / sqrt((Scalar(1) - zeta) * (Scalar(1) + zeta)));

@@ -108,8 +108,16 @@ class twisting_marshall {
     Scalar angle;  ///< φ
   };
 
+  /// Validation without exceptions (the tangential spring's rules, reported under this part's
+  /// name): empty when `p` is valid.
+  static parameter_check check(const params& p) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("twisting_marshall", "stiffness", p.stiffness),
+         detail::require_nonnegative_finite("twisting_marshall", "damping", p.damping),
+         detail::require_nonnegative_finite("twisting_marshall", "friction", p.friction)});
+  }
   explicit twisting_marshall(const params& tangential) : p_(tangential) {
-    detail::throw_if_invalid(cundall_strack<Scalar, 3>::check(tangential));
+    detail::throw_if_invalid(check(tangential));
   }
   explicit twisting_marshall(const cundall_strack<Scalar, 3>& tangential)
       : twisting_marshall(tangential.parameters()) {}

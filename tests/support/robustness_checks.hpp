@@ -122,18 +122,8 @@ bool close(verdict& v, T got, ld expected, ld tolerance, const char* what) {
 // inside them only what still holds. Define ROBUSTNESS_STRICT to demand everything everywhere
 // (what a fixed header must pass).
 
-/// F1. Hookean-JKR: the constructor stores sqrt(4 N_c k_n) = 2 sqrt(N_c) sqrt(k_n), which
-/// overflows when N_c k_n > max²/4 (float: N_c k_n > 8.5e75); N_el is then −inf at every δ > 0
-/// (NaN where k_n sqrt(δ) overflows as well).
-template <class T>
-bool jkr_root_overflows(const cohesive::jkr_hooke<T>& l) {
-#ifdef ROBUSTNESS_STRICT
-  (void)l;
-  return false;
-#else
-  return !std::isfinite(T(2) * std::sqrt(l.adhesion()) * std::sqrt(l.stiffness()));
-#endif
-}
+// (F1, the Hookean-JKR root sqrt(4 N_c k_n) overflowing for N_c k_n > max²/4, is fixed in
+// jkr_hooke.hpp and no longer gated.)
 
 // ---- law descriptions ---------------------------------------------------------------------------
 
@@ -327,7 +317,6 @@ void check_step(verdict& v, const cohesive::jkr_hooke<T>& law, T overlap, T rate
   }
   if (!std::isfinite(overlap)) return;  // δ = +inf: a non-finite input
   const reference r = reference_of(law, overlap, rate, mass);
-  if (jkr_root_overflows(law)) return;  // F1: N_el = −inf (NaN where k sqrt(δ) overflows too)
   v.require(!std::isnan(el), "elastic_force() is NaN for a finite δ > 0", L(el));
   if (r.elastic_scale < N::comfortable()) {
     v.require(std::isfinite(el), "elastic_force() not finite although representable", L(el),

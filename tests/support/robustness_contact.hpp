@@ -125,9 +125,9 @@ lvec<Dim> rotate_into_plane(const lvec<Dim>& xi, const lvec<Dim>& n, ld& uncerta
 /// F7 (docs/robustness.md): the sliders compare squared norms, |F|² > F_max², which underflow to
 /// 0 below sqrt(min) (float 1.1e-19, double 1.5e-154: the cap is skipped and |F| may exceed F_max
 /// by any factor) and overflow above sqrt(max) (float 1.8e19, double 1.3e154: the force becomes 0
-/// or NaN instead of F_max); likewise detail::rotate_into_plane (coulomb.hpp) rescales the spring
-/// by sqrt(|ξ|²/|p|²), NaN once |ξ|² overflows. The slider is checked only where these squares
-/// are normal numbers.
+/// or NaN instead of F_max). coulomb.hpp now has the robust cap (detail::coulomb_cap) and a
+/// robust detail::rotate_into_plane; until tangential.hpp and rolling.hpp call the cap, the
+/// slider is checked only where these squares are normal numbers.
 template <class T>
 bool squares_representable(ld x) {
 #ifdef ROBUSTNESS_STRICT
@@ -495,19 +495,8 @@ bool history_equal(const H& a, const H& b) {
   }
 }
 
-/// F9 (docs/robustness.md): make_geometry takes |x_i − x_j| as Eigen's norm(), sqrt of the
-/// squared norm, which underflows below sqrt(min) (float 1.1e-19, double 1.5e-154: the normal
-/// becomes e_x although the centres differ) and overflows above sqrt(max) (float 1.8e19, double
-/// 1.3e154: δ = −inf). Where |x_i − x_j| is outside that range the normal is not checked.
-template <class T>
-bool geometry_resolvable(ld distance) {
-#ifdef ROBUSTNESS_STRICT
-  (void)distance;
-  return true;
-#else
-  return distance > 4 * std::sqrt(num<T>::tiny()) && distance < std::sqrt(num<T>::max()) / 4;
-#endif
-}
+// (F9, make_geometry's |x_i − x_j| under- or overflowing as sqrt of the squared norm, is fixed
+// in geometry.hpp: the normal is checked at every distance.)
 
 /// What the caller knows about the pair besides the geometry (for angular momentum).
 template <class T, int Dim>
@@ -687,7 +676,7 @@ cohesive::contact_result<typename Contact::scalar_type, Dim> check_contact_step_
   const ld dn = norm<Dim>(d);
   const bool finite_out = finite_vector(r.force) && finite_angular(r.torque_i) &&
                           finite_angular(r.torque_j);
-  if (finite_out && dn > 0 && all_finite<Dim>(d) && geometry_resolvable<T>(dn)) {
+  if (finite_out && dn > 0 && all_finite<Dim>(d)) {
     const lvec<Dim> F = to_l<Dim>(r.force);
     const ld tol = contact_ulps * N::eps() *
                        ((dn + std::fabs(L(pair.radius_i)) + std::fabs(L(pair.radius_j))) *
