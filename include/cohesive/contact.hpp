@@ -128,14 +128,14 @@ class contact {
 
   /// Force and torques of the contact described by `g` over a step dt; updates `h`.
   template <int Dim>
-  COHESIVE_HD contact_result<scalar_type, Dim> evaluate(const contact_geometry<scalar_type, Dim>& g,
+  COHESIVE_HD COHESIVE_INLINE contact_result<scalar_type, Dim> evaluate(const contact_geometry<scalar_type, Dim>& g,
                                                         scalar_type dt, history_type& h) const noexcept {
     return evaluate_impl<Dim, false>(g, dt, h, nullptr);
   }
 
   /// The same, also filling the power dissipated by each mechanism this step.
   template <int Dim>
-  COHESIVE_HD contact_result<scalar_type, Dim> evaluate(const contact_geometry<scalar_type, Dim>& g,
+  COHESIVE_HD COHESIVE_INLINE contact_result<scalar_type, Dim> evaluate(const contact_geometry<scalar_type, Dim>& g,
                                                         scalar_type dt, history_type& h,
                                                         power_breakdown<scalar_type>& power) const noexcept {
     return evaluate_impl<Dim, true>(g, dt, h, &power);
@@ -143,7 +143,7 @@ class contact {
 
  private:
   template <int Dim, bool Power>
-  COHESIVE_HD contact_result<scalar_type, Dim> evaluate_impl(
+  COHESIVE_HD COHESIVE_INLINE contact_result<scalar_type, Dim> evaluate_impl(
       const contact_geometry<scalar_type, Dim>& g, scalar_type dt, history_type& h,
       power_breakdown<scalar_type>* power) const noexcept {
     using S = scalar_type;

@@ -80,7 +80,8 @@ class dmt_hooke_hysteretic {
                        Scalar damping = Scalar(0))
       : dmt_hooke_hysteretic(params{loading_stiffness, unloading_stiffness, adhesion, damping}) {}
 
-  /// γ_n = sqrt(k_n/m)/Q; Q = +∞ gives γ_n = 0.
+  /// γ_n = sqrt(k_n/m)/Q; Q = +∞ gives γ_n = 0. Throws invalid_parameter naming `quality_factor`
+  /// when the derived γ_n is beyond the range of Scalar.
   static dmt_hooke_hysteretic from_quality_factor(Scalar loading_stiffness,
                                                   Scalar unloading_stiffness, Scalar adhesion,
                                                   Scalar quality_factor, Scalar particle_mass) {
@@ -91,8 +92,13 @@ class dmt_hooke_hysteretic {
          detail::require_positive_finite("dmt_hooke_hysteretic", "particle_mass",
                                          particle_mass)}));
     using std::sqrt;
-    return dmt_hooke_hysteretic(loading_stiffness, unloading_stiffness, adhesion,
-                                sqrt(loading_stiffness / particle_mass) / quality_factor);
+    const Scalar damping = std::isinf(quality_factor)
+                               ? Scalar(0)
+                               : sqrt(loading_stiffness / particle_mass) / quality_factor;
+    detail::throw_if_invalid(detail::require_derived_finite(
+        "dmt_hooke_hysteretic", "quality_factor", quality_factor, damping,
+        "gives a damping rate sqrt(k_n/m)/Q beyond the range of the type"));
+    return dmt_hooke_hysteretic(loading_stiffness, unloading_stiffness, adhesion, damping);
   }
 
   /// The law with the DMT pull-off force N_c = 4πγR_eff (γ per surface, material.hpp).
@@ -142,27 +148,29 @@ class dmt_hooke_hysteretic {
     return detail::min(p_.adhesion, stiffness_gap_ * overlap) * overlap_rate;
   }
 
-  /// N_el = clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ), without touching the history.
+  /// N_el = clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ), without touching the history (the
+  /// kernel's value bit for bit: the same line choice).
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
     if (!(overlap > Scalar(0))) return Scalar(0);
-    const Scalar loading = p_.loading_stiffness * overlap;
-    return detail::clamp(p_.unloading_stiffness * (overlap - h.unloading_offset),
-                         loading - p_.adhesion, loading);
+    history_type copy = h;
+    return update(overlap, copy);
   }
 
   /// The line the elastic force lies on at δ with history h (before any update).
   COHESIVE_HD hysteretic_branch branch(Scalar overlap, const history_type& h) const noexcept {
-    const Scalar loading = p_.loading_stiffness * overlap;
-    const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
-    if (unloading >= loading) return hysteretic_branch::loading;
-    if (unloading <= loading - p_.adhesion) return hysteretic_branch::adhesive;
-    return hysteretic_branch::unloading;
+    const line_choice c = choose_line(overlap, h.unloading_offset);
+    return c.loading    ? hysteretic_branch::loading
+           : c.adhesive ? hysteretic_branch::adhesive
+                        : hysteretic_branch::unloading;
   }
 
   // ---- parameters ----------------------------------------------------------------------
 
   const params& parameters() const noexcept { return p_; }
   COHESIVE_HD Scalar loading_stiffness() const noexcept { return p_.loading_stiffness; }
+  /// k_n, the loading stiffness: the Hookean stiffness that cundall_strack::matching scales
+  /// (k_t = 2/7 k_n; the small oscillations about rest have k'_n instead: linearised_frequency).
+  COHESIVE_HD Scalar stiffness() const noexcept { return p_.loading_stiffness; }
   COHESIVE_HD Scalar unloading_stiffness() const noexcept { return p_.unloading_stiffness; }
   COHESIVE_HD Scalar adhesion() const noexcept { return p_.adhesion; }
   COHESIVE_HD Scalar damping() const noexcept { return p_.damping; }
@@ -277,16 +285,31 @@ class dmt_hooke_hysteretic {
 
  private:
   // Elastic force on the clipped line, moving δ_0 only where a bound is active (SI 2's two δ_eq
-  // expressions); selects, no jumps. Requires δ > 0.
+  // expressions). The bounds are decided on δ_0 itself (docs/performance.md):
+  //   k'_n (δ − δ_0) ≥ k_n δ        ⇔  δ_0 ≤ (1 − k_n/k'_n) δ              (loading line)
+  //   k'_n (δ − δ_0) ≤ k_n δ − N_c  ⇔  δ_0 ≥ (1 − k_n/k'_n) δ + N_c/k'_n   (adhesive line)
+  // so the update is δ_0 ← clamp(δ_0, (1 − k_n/k'_n) δ, (1 − k_n/k'_n) δ + N_c/k'_n), and the
+  // force, the history and branch() follow the same two comparisons: at a tie decided by
+  // rounding all three agree (the force is continuous there). Selects, no jump to mispredict over
+  // an unsorted contact list. Requires δ > 0; a NaN δ_0 stays NaN and gives a NaN force.
+  struct line_choice {
+    bool loading, adhesive;
+    Scalar on_line;  // (1 − k_n/k'_n) δ: δ_0 of the unloading line through the loading line
+  };
+  COHESIVE_HD line_choice choose_line(Scalar overlap, Scalar offset) const noexcept {
+    const Scalar on_line = offset_slope_ * overlap;
+    const bool loading = offset <= on_line;
+    return {loading, !loading && offset >= on_line + offset_shift_, on_line};
+  }
   COHESIVE_HD Scalar update(Scalar overlap, history_type& h) const noexcept {
     const Scalar loading = p_.loading_stiffness * overlap;     // k_n δ
     const Scalar adhesive = loading - p_.adhesion;             // k_n δ − N_c
     const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
-    const Scalar on_line = offset_slope_ * overlap;
-    h.unloading_offset = unloading >= loading    ? on_line
-                         : unloading <= adhesive ? on_line + offset_shift_
-                                                 : h.unloading_offset;
-    return detail::clamp(unloading, adhesive, loading);
+    const line_choice c = choose_line(overlap, h.unloading_offset);
+    h.unloading_offset = c.loading    ? c.on_line
+                         : c.adhesive ? c.on_line + offset_shift_
+                                      : h.unloading_offset;
+    return c.loading ? loading : c.adhesive ? adhesive : unloading;
   }
 
   params p_;

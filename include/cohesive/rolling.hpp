@@ -63,29 +63,26 @@ class rolling_sds {
   /// The rolling-resistance force F_r (its torque on i is R_eff n × F_r); updates ψ. `power`
   /// receives the dissipated power −F_r·v_roll − d(½ k_r |ψ|²)/dt when asked for.
   template <bool Power = false>
-  COHESIVE_HD vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
+  COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
                            Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
     Eigen::Map<vector> psi(h.displacement);
     const vector v_roll = g.effective_radius * detail::cross(g.relative_rotation, g.normal);
     Scalar energy_before = Scalar(0);
-    if constexpr (Power) energy_before = p_.stiffness * psi.squaredNorm() / Scalar(2);
+    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, psi);
     psi = detail::rotate_into_plane(vector(psi), g.normal);
     psi += v_roll * dt;
     const vector f_damp = -p_.damping * v_roll;
     vector f = -p_.stiffness * psi + f_damp;
     const Scalar f_max =
         p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
-    const Scalar f2 = f.squaredNorm();
-    if (f2 > f_max * f_max) {
-      using std::sqrt;
-      f *= f_max / sqrt(f2);
+    if (detail::coulomb_cap(f, f_max)) {  // |f| > f_max, also where |f|² under-/overflows
       // The slider slips: the spring keeps at most what the slider transmits, and never more
       // than its trial stretch (so it cannot store energy that no work put in).
-      const Scalar spring_force = p_.stiffness * psi.norm();
+      const Scalar spring_force = p_.stiffness * detail::stable_norm(psi);
       if (spring_force > f_max) psi *= f_max / spring_force;
     }
     if constexpr (Power) {
-      const Scalar energy_after = p_.stiffness * psi.squaredNorm() / Scalar(2);
+      const Scalar energy_after = detail::spring_energy(p_.stiffness, psi);
       *power = -f.dot(v_roll) - (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
     }
     return f;

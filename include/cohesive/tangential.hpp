@@ -83,28 +83,25 @@ class cundall_strack {
   /// The tangential force on i; updates ξ. `power`, when asked for, receives the power
   /// dissipated this step: −F_t·v_t minus the rate of change of the spring energy ½ k_t |ξ|².
   template <bool Power = false>
-  COHESIVE_HD vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
+  COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
                            Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
     Eigen::Map<vector> xi(h.spring);
     Scalar energy_before = Scalar(0);
-    if constexpr (Power) energy_before = p_.stiffness * xi.squaredNorm() / Scalar(2);
+    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, xi);
     xi = detail::rotate_into_plane(vector(xi), g.normal);
     xi += g.tangential_velocity * dt;
     const vector f_damp = -(g.effective_mass * p_.damping) * g.tangential_velocity;
     vector f = -p_.stiffness * xi + f_damp;
     const Scalar f_max =
         p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
-    const Scalar f2 = f.squaredNorm();
-    if (f2 > f_max * f_max) {
-      using std::sqrt;
-      f *= f_max / sqrt(f2);
+    if (detail::coulomb_cap(f, f_max)) {  // |f| > f_max, also where |f|² under-/overflows
       // The slider slips: the spring keeps at most what the slider transmits, and never more
       // than its trial stretch (so it cannot store energy that no work put in).
-      const Scalar spring_force = p_.stiffness * xi.norm();
+      const Scalar spring_force = p_.stiffness * detail::stable_norm(xi);
       if (spring_force > f_max) xi *= f_max / spring_force;
     }
     if constexpr (Power) {
-      const Scalar energy_after = p_.stiffness * xi.squaredNorm() / Scalar(2);
+      const Scalar energy_after = detail::spring_energy(p_.stiffness, xi);
       *power = -f.dot(g.tangential_velocity) -
                (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
     }
@@ -142,17 +139,13 @@ class viscous_coulomb {
   const params& parameters() const noexcept { return p_; }
 
   template <bool Power = false>
-  COHESIVE_HD vector force(const contact_geometry<Scalar, Dim>& g, Scalar /*dt*/,
+  COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar /*dt*/,
                            Scalar elastic_normal, Scalar adhesion, history_type& /*h*/,
                            Scalar* power = nullptr) const noexcept {
     vector f = -(g.effective_mass * p_.damping) * g.tangential_velocity;
     const Scalar f_max =
         p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
-    const Scalar f2 = f.squaredNorm();
-    if (f2 > f_max * f_max) {
-      using std::sqrt;
-      f *= f_max / sqrt(f2);
-    }
+    detail::coulomb_cap(f, f_max);  // |F| ≤ μ F_n,crit, also where |F|² under- or overflows
     if constexpr (Power) *power = -f.dot(g.tangential_velocity);
     return f;
   }
