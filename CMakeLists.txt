@@ -19,6 +19,15 @@ option(COHESIVE_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)"
 option(COHESIVE_INSTALL "Generate the install rules" ${PROJECT_IS_TOP_LEVEL})
 option(COHESIVE_WARNINGS_AS_ERRORS "Treat warnings as errors in the project's own targets" OFF)
 option(COHESIVE_NATIVE "Compile benchmarks with -march=native" OFF)
+if(PROJECT_IS_TOP_LEVEL OR COHESIVE_BUILD_LAMMPS)  # not looked for when consumed as a subproject
+  find_package(LAMMPS CONFIG QUIET)  # Debian: liblammps-dev (adapters/lammps, docs/lammps.md)
+endif()
+set(COHESIVE_LAMMPS_DEFAULT OFF)
+if(LAMMPS_FOUND AND PROJECT_IS_TOP_LEVEL)
+  set(COHESIVE_LAMMPS_DEFAULT ON)
+endif()
+option(COHESIVE_BUILD_LAMMPS "Build the LAMMPS pair styles and lmp_cohesive" ${COHESIVE_LAMMPS_DEFAULT})
+option(COHESIVE_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (needs Clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -52,7 +61,8 @@ else()
 endif()
 
 # ---- warnings for the project's own targets (never exported, never set globally) ---------
-if(COHESIVE_BUILD_TESTS OR COHESIVE_BUILD_EXAMPLES OR COHESIVE_BUILD_BENCHMARKS)
+if(COHESIVE_BUILD_TESTS OR COHESIVE_BUILD_EXAMPLES OR COHESIVE_BUILD_BENCHMARKS OR
+   COHESIVE_BUILD_FUZZERS)
   add_library(cohesive_warnings INTERFACE)
   target_compile_options(cohesive_warnings INTERFACE
     $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion>
@@ -107,4 +117,20 @@ if(COHESIVE_BUILD_BENCHMARKS)
   else()
     add_subdirectory(benchmarks)
   endif()
+endif()
+
+if(COHESIVE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)  # docs/robustness.md; fuzz/run_fuzzers.sh builds and runs them too
+endif()
+
+# The library's kernels on the LAMMPS yardstick's contacts (needs no LAMMPS to build).
+if(COHESIVE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/lammps/CMakeLists.txt)
+  add_subdirectory(benchmarks/lammps)
+endif()
+
+if(COHESIVE_BUILD_LAMMPS)
+  if(NOT TARGET LAMMPS::lammps)
+    message(FATAL_ERROR "cohesive: COHESIVE_BUILD_LAMMPS needs LAMMPS (Debian: liblammps-dev)")
+  endif()
+  add_subdirectory(adapters/lammps)
 endif()

@@ -51,6 +51,8 @@ case "$build_dir" in /*) ;; *) build_dir="$root/$build_dir" ;; esac
 
 if [ "$install" = 1 ]; then
   packages=(cmake make g++ libeigen3-dev libgsl-dev catch2 libbenchmark-dev)
+  # The LAMMPS pair styles (adapters/lammps, docs/lammps.md) and their MPI checks.
+  [ "$sanitize" = 1 ] || packages+=(lammps liblammps-dev libfmt-dev openmpi-bin libopenmpi-dev)
   case "$(basename "$compiler")" in
     clang++*) packages+=(clang)
               [ "$sanitize" = 1 ] && packages+=(libclang-rt-14-dev) ;;

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Check (b) of docs/lammps.md: a drifting cohesive block with tangential history (block.in) gives
+# the same kinetic, rotational and pair (elastic) energy and the same contact count
+#   - on 1 rank, re-neighboured when the skin asks (~60 times in 3000 steps),
+#   - on 1 rank, re-neighboured at every step (the history leaves and re-enters the neighbour
+#     list 3000 times: pre_exchange / post_neighbor of contact_history_fix),
+#   - on 2 ranks (atoms and their contact histories migrate between them),
+#   - split at step 1500: on 1 rank into two run commands, and on 2 ranks that write a restart
+#     file which 1 rank reads and continues (the histories pass through the restart file),
+# for cohesive/jkr (history: the tangential spring) and cohesive/hysteretic (spring and δ_0).
+# Tolerance: the runs differ only in the order in which pair forces are summed, a rounding
+# difference that the dynamics amplifies to ~1e-12 of the total energy over 3000 steps (measured);
+# the check allows 1e-9 of the total energy per quantity, and contact counts must be equal.
+# Losing the contact histories at each re-neighbouring (tried by disabling the re-matching in
+# post_neighbor) changes the rotational energy by 0.08-0.98 and the pair energy by 0.02-0.23 of
+# the total, and the contact count by up to 96 percent: far outside the tolerance.
+# Usage: block_ranks.sh MPIRUN LMP_COHESIVE WORKDIR
+set -euo pipefail
+mpirun=$1; ours=$2; work=$3
+deck=$(cd "$(dirname "$0")" && pwd)/block.in
+cd "$work"
+mpi_flags=(--oversubscribe)
+[ "$(id -u)" = 0 ] && mpi_flags+=(--allow-run-as-root)
+
+compare() {  # largest |difference| of ke, erotate, pe over the total energy; contact mismatches
+  paste "$1" "$2" | awk '!/^#/ { e = $2 + $3 + $4; if (e < 0) e = -e;
+      for (k = 2; k <= 4; k++) { d = $k - $(k + 5); if (d < 0) d = -d; if (d / e > worst) worst = d / e }
+      if ($5 != $10) bad++; n++ }
+    END { printf "%d %.3e %d\n", n, worst, bad }'
+}
+
+status=0
+for style in jkr hysteretic; do
+  "$ours" -in "$deck" -var style $style -var out ${style}_1.txt -log none -screen none
+  "$ours" -in "$deck" -var style $style -var check no -var out ${style}_1_every.txt -log none -screen none
+  "$mpirun" "${mpi_flags[@]}" -np 2 "$ours" -in "$deck" -var style $style -var out ${style}_2.txt \
+    -log none -screen none
+  "$ours" -in "$deck" -var style $style -var steps 1500 -var steps2 1500 -var out ${style}_split.txt \
+    -log none -screen none
+  "$mpirun" "${mpi_flags[@]}" -np 2 "$ours" -in "$deck" -var style $style -var steps 1500 \
+    -var restart 1 -var out ${style}_first.txt -log none -screen none
+  "$ours" -in "$(dirname "$deck")/block_continue.in" -var style $style -var restart ${style}.restart \
+    -var out ${style}_continued.txt -log none -screen none
+  # the continued run prints steps 1500..3000: splice it after the first half
+  { grep -v '^#' ${style}_first.txt | awk '$1 < 1500'; grep -v '^#' ${style}_continued.txt; } \
+    > ${style}_restarted.txt
+  for other in ${style}_1_every ${style}_2; do
+    read -r n worst bad < <(compare ${style}_1.txt $other.txt)
+    verdict=$(awk -v n="$n" -v w="$worst" -v b="$bad" 'BEGIN { print (n == 7 && w <= 1e-9 && b == 0) ? "ok" : "FAIL" }')
+    echo "cohesive/$style, 1 rank vs $other: $n samples, max |d energy|/E = $worst, contact mismatches $bad: $verdict"
+    [ "$verdict" = ok ] || status=1
+  done
+  awk '!/^#/ && !seen[$1]++' ${style}_split.txt > ${style}_split_once.txt  # step 1500 is printed twice
+  read -r n worst bad < <(compare ${style}_split_once.txt ${style}_restarted.txt)
+  verdict=$(awk -v n="$n" -v w="$worst" -v b="$bad" 'BEGIN { print (n == 7 && w <= 1e-9 && b == 0) ? "ok" : "FAIL" }')
+  echo "cohesive/$style, split run on 1 rank vs 2 ranks + restart file + 1 rank: $n samples, max |d energy|/E = $worst, contact mismatches $bad: $verdict"
+  [ "$verdict" = ok ] || status=1
+done
+[ $status = 0 ] && echo PASS || echo FAIL
+exit $status

@@ -1,0 +1,183 @@
+// adapters/lammps/contact_history_fix.cpp: see contact_history_fix.hpp.
+#include "contact_history_fix.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace cohesive_lammps {
+
+namespace {
+std::size_t as_size(int n) { return static_cast<std::size_t>(n); }
+int as_int(std::size_t n) { return static_cast<int>(n); }
+}  // namespace
+
+contact_history_fix::contact_history_fix(LAMMPS_NS::LAMMPS* host, int narg, char** arg)
+    : LAMMPS_NS::Fix(host, narg, arg) {
+  if (narg != 4) error->all(FLERR, std::string("Illegal fix cohesive/history command"));
+  width_ = LAMMPS_NS::utils::inumeric(FLERR, arg[3], false, host);
+  if (width_ < 1) error->all(FLERR, std::string("fix cohesive/history needs a width >= 1"));
+  reversal_.assign(as_size(width_), 1.0);
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange_dynamic = 1;
+  maxexchange = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(LAMMPS_NS::Atom::GROW);
+  atom->add_callback(LAMMPS_NS::Atom::RESTART);
+}
+
+contact_history_fix::~contact_history_fix() {
+  atom->delete_callback(id, LAMMPS_NS::Atom::GROW);
+  atom->delete_callback(id, LAMMPS_NS::Atom::RESTART);
+}
+
+void contact_history_fix::attach(LAMMPS_NS::Pair* pair, const std::vector<double>& reversal) {
+  if (reversal.size() != as_size(width_))
+    error->all(FLERR, std::string("fix cohesive/history: the pair style's history width differs"));
+  pair_ = pair;
+  reversal_ = reversal;
+}
+
+int contact_history_fix::setmask() {
+  return LAMMPS_NS::FixConst::PRE_EXCHANGE | LAMMPS_NS::FixConst::POST_NEIGHBOR |
+         LAMMPS_NS::FixConst::POST_RUN;
+}
+
+void contact_history_fix::init() {
+  if (atom->tag_enable == 0)
+    error->all(FLERR, std::string("fix cohesive/history needs atom IDs"));
+  if (force->newton_pair)
+    error->all(FLERR, std::string("the cohesive/* pair styles need 'newton off' (their contact "
+                                  "history is kept by both ranks of a pair across ranks)"));
+  if (pair_ == nullptr)
+    error->all(FLERR, std::string("fix cohesive/history is created by a cohesive/* pair style"));
+  // Like FixNeighHistory: a fix that migrates atoms in its pre_exchange must come after this one.
+  for (int k = 0; k < modify->nfix; ++k) {
+    if (modify->fix[k] == this) break;
+    if (modify->fix[k]->pre_exchange_migrate)
+      error->all(FLERR, std::string("fix cohesive/history comes after a fix that migrates atoms "
+                                    "in pre_exchange"));
+  }
+}
+
+void contact_history_fix::add_partner(int i, double partner_tag, const double* h, bool reversed) {
+  std::vector<double>& list = partners_[as_size(i)];
+  list.push_back(partner_tag);
+  for (std::size_t k = 0; k < as_size(width_); ++k)
+    list.push_back(reversed ? reversal_[k] * h[k] : h[k]);
+}
+
+void contact_history_fix::pre_exchange() {
+  if (pair_ == nullptr || pair_->list == nullptr || offset_.empty()) return;
+  const LAMMPS_NS::NeighList* list = pair_->list;
+  const LAMMPS_NS::tagint* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < std::max(nlocal, nlocal_neigh_); ++i) partners_[as_size(i)].clear();
+  std::size_t most = 0;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* jlist = list->firstneigh[i];
+    const double* h_i = values(i);
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const double* h = h_i + as_size(jj) * as_size(width_);
+      if (std::all_of(h, h + width_, [](double x) { return x == 0.0; })) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      add_partner(i, static_cast<double>(tag[j]), h, false);
+      if (j < nlocal_neigh_) add_partner(j, static_cast<double>(tag[i]), h, true);
+    }
+  }
+  for (int i = 0; i < nlocal_neigh_; ++i) most = std::max(most, partner_count(i));
+  maxexchange = 1 + as_int(most * entry_size());
+}
+
+void contact_history_fix::post_neighbor() {
+  const LAMMPS_NS::NeighList* list = pair_->list;
+  const LAMMPS_NS::tagint* tag = atom->tag;
+  nlocal_neigh_ = atom->nlocal;
+  aligned_with_ = neighbor->lastcall;
+  offset_.assign(as_size(nlocal_neigh_), 0);
+  std::size_t total = 0;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    offset_[as_size(i)] = total;
+    total += as_size(list->numneigh[i]) * as_size(width_);
+  }
+  values_.assign(total, 0.0);
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const std::vector<double>& known = partners_[as_size(i)];
+    if (known.empty()) continue;
+    const int* jlist = list->firstneigh[i];
+    double* h_i = values(i);
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const double partner_tag = static_cast<double>(tag[jlist[jj] & NEIGHMASK]);
+      for (std::size_t e = 0; e < known.size(); e += entry_size()) {
+        if (known[e] != partner_tag) continue;
+        std::copy(known.begin() + static_cast<std::ptrdiff_t>(e + 1),
+                  known.begin() + static_cast<std::ptrdiff_t>(e + entry_size()),
+                  h_i + as_size(jj) * as_size(width_));
+        break;
+      }
+    }
+  }
+}
+
+void contact_history_fix::grow_arrays(int nmax) { partners_.resize(as_size(nmax)); }
+
+void contact_history_fix::copy_arrays(int i, int j, int /*delflag*/) {
+  partners_[as_size(j)] = partners_[as_size(i)];
+}
+
+void contact_history_fix::set_arrays(int i) { partners_[as_size(i)].clear(); }
+
+int contact_history_fix::pack_exchange(int i, double* buf) {
+  const std::vector<double>& list = partners_[as_size(i)];
+  buf[0] = static_cast<double>(partner_count(i));
+  std::copy(list.begin(), list.end(), buf + 1);
+  return 1 + as_int(list.size());
+}
+
+int contact_history_fix::unpack_exchange(int nlocal, double* buf) {
+  const std::size_t n = static_cast<std::size_t>(buf[0]) * entry_size();
+  partners_[as_size(nlocal)].assign(buf + 1, buf + 1 + n);
+  return 1 + as_int(n);
+}
+
+// Restart record of one atom: its length (LAMMPS's convention for atom->extra), the partner
+// count, then the partner entries.
+int contact_history_fix::pack_restart(int i, double* buf) {
+  const std::vector<double>& list = partners_[as_size(i)];
+  buf[1] = static_cast<double>(partner_count(i));
+  std::copy(list.begin(), list.end(), buf + 2);
+  const int n = 2 + as_int(list.size());
+  buf[0] = n;
+  return n;
+}
+
+void contact_history_fix::unpack_restart(int nlocal, int nth) {
+  const double* record = atom->extra[nlocal];
+  std::size_t m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<std::size_t>(record[m]);
+  const std::size_t n = static_cast<std::size_t>(record[m + 1]) * entry_size();
+  partners_[as_size(nlocal)].assign(record + m + 2, record + m + 2 + n);
+}
+
+int contact_history_fix::size_restart(int nlocal) { return 2 + as_int(partners_[as_size(nlocal)].size()); }
+
+int contact_history_fix::maxsize_restart() {
+  int most = 0;
+  for (int i = 0; i < atom->nlocal; ++i) most = std::max(most, size_restart(i));
+  int global = 0;
+  MPI_Allreduce(&most, &global, 1, MPI_INT, MPI_MAX, world);
+  return global;
+}
+
+double contact_history_fix::memory_usage() {
+  double bytes = static_cast<double>(values_.capacity() * sizeof(double) +
+                                     offset_.capacity() * sizeof(std::size_t));
+  for (const std::vector<double>& list : partners_)
+    bytes += static_cast<double>(list.capacity() * sizeof(double));
+  return bytes;
+}
+
+}  // namespace cohesive_lammps

@@ -1,0 +1,86 @@
+// adapters/lammps/contact_history_fix.hpp: per-contact history for the cohesive/* pair styles.
+//
+// `fix ID all cohesive/history W` (created by the pair style, not by the user) keeps W doubles of
+// history for every pair of the pair style's neighbour list, and carries them across
+// re-neighbouring, atom sorting, migration between ranks and restart files, as LAMMPS's own
+// FixNeighHistory does for pair granular (whose header Debian's liblammps-dev does not ship):
+//
+//   between re-neighbourings   the history of pair (i, j) lives at values(i) + W jj, aligned with
+//                              the jj-th neighbour of i in the pair style's half list;
+//   pre_exchange (and post_run) every non-zero history is copied to per-atom partner lists:
+//                              atom i gets (tag_j, h), and atom j, when it is owned here, gets
+//                              (tag_i, h reversed), the history of (j, i);
+//   exchange, sort, restart    the partner lists travel with their atoms (grow_arrays,
+//                              copy_arrays, pack_exchange/unpack_exchange, pack_restart);
+//   post_neighbor              each pair (i, j) of the new list looks up tag_j in i's partner
+//                              list; a pair not found starts from a zero (fresh) history.
+// Reversal: value k of the history of (j, i) is reversal[k] times that of (i, j) (−1 for a
+// tangential spring, which points the other way, +1 for a scalar such as the hysteretic δ_0).
+//
+// Newton's third law for pairs must be off (`newton off`): a pair whose j is a ghost is then
+// in the lists of both ranks that own i and j, each rank integrates the same history for its own
+// atom, and no reverse communication of histories is needed (FixNeighHistory's newton-off path).
+// A periodic box must be wider than twice the pair cutoff, so that i never meets two images of
+// the same partner (the partner is identified by its tag alone).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "lammps_headers.hpp"
+
+namespace cohesive_lammps {
+
+class contact_history_fix : public LAMMPS_NS::Fix {
+ public:
+  static constexpr const char* style_name = "cohesive/history";
+
+  contact_history_fix(LAMMPS_NS::LAMMPS* host, int narg, char** arg);
+  ~contact_history_fix() override;
+
+  /// Called by the pair style in its init_style: the list to follow and the reversal signs.
+  void attach(LAMMPS_NS::Pair* pair, const std::vector<double>& reversal);
+
+  /// The W-double history slots of local atom i's neighbours, in neighbour-list order.
+  double* values(int i) noexcept { return values_.data() + offset_[static_cast<std::size_t>(i)]; }
+  int width() const noexcept { return width_; }
+  /// The step of the neighbour list the slots are aligned with (neighbor->lastcall then).
+  LAMMPS_NS::bigint aligned_with() const noexcept { return aligned_with_; }
+
+  int setmask() override;
+  void init() override;
+  void setup_post_neighbor() override { post_neighbor(); }
+  void pre_exchange() override;
+  void post_neighbor() override;
+  void post_run() override { pre_exchange(); }
+
+  void grow_arrays(int nmax) override;
+  void copy_arrays(int i, int j, int delflag) override;
+  void set_arrays(int i) override;
+  int pack_exchange(int i, double* buf) override;
+  int unpack_exchange(int nlocal, double* buf) override;
+  int pack_restart(int i, double* buf) override;
+  void unpack_restart(int nlocal, int nth) override;
+  int size_restart(int nlocal) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
+ private:
+  /// Doubles one partner takes in a partner list: the partner's tag, then W values.
+  std::size_t entry_size() const noexcept { return static_cast<std::size_t>(width_) + 1; }
+  std::size_t partner_count(int i) const noexcept {
+    return partners_[static_cast<std::size_t>(i)].size() / entry_size();
+  }
+  void add_partner(int i, double partner_tag, const double* h, bool reversed);
+
+  int width_ = 0;
+  LAMMPS_NS::Pair* pair_ = nullptr;
+  std::vector<double> reversal_;
+  std::vector<std::vector<double>> partners_;  // per atom: (tag, W values) per partner
+  std::vector<double> values_;                 // per neighbour-list entry: W values
+  std::vector<std::size_t> offset_;            // per local atom: first slot in values_
+  int nlocal_neigh_ = 0;                       // atom->nlocal when the list was built
+  LAMMPS_NS::bigint aligned_with_ = -1;        // neighbor->lastcall at post_neighbor
+};
+
+}  // namespace cohesive_lammps

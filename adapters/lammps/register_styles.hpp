@@ -1,0 +1,15 @@
+// adapters/lammps/register_styles.hpp: makes the cohesive/* pair styles known to a LAMMPS
+// instance, by inserting their creator functions into force->pair_map (and the history fix's
+// into modify->fix_map), as LAMMPS's own style registration does at construction.
+#pragma once
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace cohesive_lammps {
+
+/// Registers cohesive/jkr, cohesive/dmt, cohesive/hysteretic and fix cohesive/history.
+void register_styles(LAMMPS_NS::LAMMPS* lmp);
+
+}  // namespace cohesive_lammps
