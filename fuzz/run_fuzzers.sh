@@ -54,6 +54,7 @@ for name in "${names[@]}"; do
   fi
   corpus="$build/corpus/$name"
   artifacts="$build/artifacts/$name"
+  rm -rf "$artifacts"  # findings of an earlier run are not this run's
   mkdir -p "$corpus" "$artifacts"
   [ -d "$here/corpus/$name" ] && cp -n "$here/corpus/$name"/* "$corpus"/ 2>/dev/null || true
   log="$build/$name.log"

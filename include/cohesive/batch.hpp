@@ -198,13 +198,13 @@ struct packet_normal<dmt_hooke_hysteretic<Scalar>> {
     const Packet adhesive = psub(loading, nc);
     const Packet unloading = pmul(kp, psub(d, d0));
     const Packet on_line = pmul(slope, d);
-    const Packet off_line = padd(on_line, shift);
-    // The scalar kernel's line choice, made on δ_0 (dmt_hooke_hysteretic.hpp: force, history and
-    // branch agree at ties); a NaN δ_0 fails both comparisons and stays NaN.
-    const Packet on_loading = pcmp_le(d0, on_line);
-    const Packet on_adhesive = pandnot(pcmp_le(off_line, d0), on_loading);
-    elastic = pselect(on_loading, loading, pselect(on_adhesive, adhesive, unloading));
-    d0 = pselect(on_loading, on_line, pselect(on_adhesive, off_line, d0));
+    // The scalar kernel's line choice, made on the forces (dmt_hooke_hysteretic.hpp: the force
+    // stays in the band and δ_0 never moves on the unloading line, ties included); a NaN δ_0
+    // fails both comparisons and stays NaN.
+    const Packet on_loading = pcmp_le(loading, unloading);
+    const Packet on_adhesive = pandnot(pcmp_le(unloading, adhesive), on_loading);
+    d0 = pselect(on_loading, on_line, pselect(on_adhesive, padd(on_line, shift), d0));
+    elastic = lane_min(lane_max(unloading, adhesive), loading);
     damping = pmul(pmul(m, g), v);
   }
   Packet force(const Packet& d, const Packet& v, const Packet& m, Packet& d0) const noexcept {

@@ -24,7 +24,7 @@ enum class coulomb_limit { thornton, repulsive, net };
 namespace detail {
 
 template <class Scalar>
-COHESIVE_HD inline Scalar critical_normal_force(coulomb_limit rule, Scalar elastic,
+COHESIVE_HD COHESIVE_INLINE Scalar critical_normal_force(coulomb_limit rule, Scalar elastic,
                                                 Scalar adhesion) noexcept {
   using std::fabs;
   switch (rule) {
@@ -40,8 +40,18 @@ COHESIVE_HD inline Scalar critical_normal_force(coulomb_limit rule, Scalar elast
 /// The lengths are stable_norm's (math.hpp): no overflow or underflow of |v|² or |p|² (float
 /// beyond 1.8e19 or below 1.1e-19); bit for bit the plain formula p sqrt(|v|²/|p|²) otherwise.
 /// Zero when v lies along n (or is zero).
+/// rotate_into_plane's rare path (lengths beyond square_range, or a zero projection p), kept out
+/// of line so that the common path inlines small.
 template <class Vector>
-COHESIVE_HD inline Vector rotate_into_plane(const Vector& v, const Vector& n) noexcept {
+COHESIVE_HD inline Vector rotate_into_plane_scaled(const Vector& v, const Vector& p) noexcept {
+  using S = typename Vector::Scalar;
+  const S new_len = stable_norm(p);
+  if (!(new_len > S(0))) return Vector::Zero();
+  return (p / new_len) * stable_norm(v);  // the unit direction times the old length
+}
+
+template <class Vector>
+COHESIVE_HD COHESIVE_INLINE Vector rotate_into_plane(const Vector& v, const Vector& n) noexcept {
   using S = typename Vector::Scalar;
   const Vector p = v - v.dot(n) * n;
   const S old_len2 = v.squaredNorm();
@@ -51,15 +61,13 @@ COHESIVE_HD inline Vector rotate_into_plane(const Vector& v, const Vector& n) no
     const S ratio2 = old_len2 / new_len2;
     if (ratio2 < square_range<S>::huge()) return p * sqrt(ratio2);
   }
-  const S new_len = stable_norm(p);
-  if (!(new_len > S(0))) return Vector::Zero();
-  return (p / new_len) * stable_norm(v);  // the unit direction times the old length
+  return rotate_into_plane_scaled(v, p);
 }
 
 /// ½ k |v|², the energy of a spring of stiffness k stretched by v: bit for bit k |v|²/2 when |v|²
 /// lies in square_range, else (k |v|) |v| / 2 with the stable |v|, finite wherever the energy is.
 template <class Vector>
-COHESIVE_HD inline typename Vector::Scalar spring_energy(typename Vector::Scalar k,
+COHESIVE_HD COHESIVE_INLINE typename Vector::Scalar spring_energy(typename Vector::Scalar k,
                                                          const Vector& v) noexcept {
   using S = typename Vector::Scalar;
   const S sum = v.squaredNorm();
@@ -68,24 +76,10 @@ COHESIVE_HD inline typename Vector::Scalar spring_energy(typename Vector::Scalar
   return k * len * len / S(2);
 }
 
-/// The Coulomb slider: when |f| > f_max, f becomes f_max f/|f| (its direction kept; returns true,
-/// "it slips"); otherwise f is left as it is (false). |f| is stable_norm's, so the cap holds for
-/// forces whose squares under- or overflow (float |f| below 1.1e-19 or above 1.8e19); in the
-/// common case the result is bit for bit f (f_max/|f|). An infinite component gives f_max along
-/// the infinite components; a NaN component is left to propagate (no slip detected).
+/// coulomb_cap's rare path (|f|² or f_max² beyond square_range), kept out of line.
 template <class Vector>
-COHESIVE_HD inline bool coulomb_cap(Vector& f, typename Vector::Scalar f_max) noexcept {
+COHESIVE_HD inline bool coulomb_cap_scaled(Vector& f, typename Vector::Scalar f_max) noexcept {
   using S = typename Vector::Scalar;
-  using std::sqrt;
-  // The common case: |f|² and f_max² representable; compare squares (no square root when the
-  // slider sticks), scale by f_max/|f| when it slips.
-  const S sum = f.squaredNorm(), f_max2 = f_max * f_max;
-  if (sum > square_range<S>::tiny() && sum < square_range<S>::huge() &&
-      f_max2 < square_range<S>::huge() && (f_max2 > square_range<S>::tiny() || f_max == S(0))) {
-    if (!(sum > f_max2)) return false;
-    f *= f_max / sqrt(sum);
-    return true;
-  }
   const S len = stable_norm(f);
   if (!(len > f_max)) return false;
   const S ratio = f_max / len;
@@ -103,6 +97,27 @@ COHESIVE_HD inline bool coulomb_cap(Vector& f, typename Vector::Scalar f_max) no
   }
   f = (f / len) * f_max;  // unit vector first: neither product leaves the range needlessly
   return true;
+}
+
+/// The Coulomb slider: when |f| > f_max, f becomes f_max f/|f| (its direction kept; returns true,
+/// "it slips"); otherwise f is left as it is (false). |f| is stable_norm's, so the cap holds for
+/// forces whose squares under- or overflow (float |f| below 1.1e-19 or above 1.8e19); in the
+/// common case the result is bit for bit f (f_max/|f|). An infinite component gives f_max along
+/// the infinite components; a NaN component is left to propagate (no slip detected).
+template <class Vector>
+COHESIVE_HD COHESIVE_INLINE bool coulomb_cap(Vector& f, typename Vector::Scalar f_max) noexcept {
+  using S = typename Vector::Scalar;
+  using std::sqrt;
+  // The common case: |f|² and f_max² representable; compare squares (no square root when the
+  // slider sticks), scale by f_max/|f| when it slips.
+  const S sum = f.squaredNorm(), f_max2 = f_max * f_max;
+  if (sum > square_range<S>::tiny() && sum < square_range<S>::huge() &&
+      f_max2 < square_range<S>::huge() && (f_max2 > square_range<S>::tiny() || f_max == S(0))) {
+    if (!(sum > f_max2)) return false;
+    f *= f_max / sqrt(sum);
+    return true;
+  }
+  return coulomb_cap_scaled(f, f_max);
 }
 
 }  // namespace detail

@@ -158,7 +158,8 @@ class dmt_hooke_hysteretic {
 
   /// The line the elastic force lies on at δ with history h (before any update).
   COHESIVE_HD hysteretic_branch branch(Scalar overlap, const history_type& h) const noexcept {
-    const line_choice c = choose_line(overlap, h.unloading_offset);
+    const line_choice c = choose_line(p_.loading_stiffness * overlap,
+                                      p_.unloading_stiffness * (overlap - h.unloading_offset));
     return c.loading    ? hysteretic_branch::loading
            : c.adhesive ? hysteretic_branch::adhesive
                         : hysteretic_branch::unloading;
@@ -285,31 +286,33 @@ class dmt_hooke_hysteretic {
 
  private:
   // Elastic force on the clipped line, moving δ_0 only where a bound is active (SI 2's two δ_eq
-  // expressions). The bounds are decided on δ_0 itself (docs/performance.md):
-  //   k'_n (δ − δ_0) ≥ k_n δ        ⇔  δ_0 ≤ (1 − k_n/k'_n) δ              (loading line)
-  //   k'_n (δ − δ_0) ≤ k_n δ − N_c  ⇔  δ_0 ≥ (1 − k_n/k'_n) δ + N_c/k'_n   (adhesive line)
-  // so the update is δ_0 ← clamp(δ_0, (1 − k_n/k'_n) δ, (1 − k_n/k'_n) δ + N_c/k'_n), and the
-  // force, the history and branch() follow the same two comparisons: at a tie decided by
-  // rounding all three agree (the force is continuous there). Selects, no jump to mispredict over
-  // an unsorted contact list. Requires δ > 0; a NaN δ_0 stays NaN and gives a NaN force.
+  // expressions). The line is chosen by comparing forces, once, and the force, the history and
+  // branch() all follow that choice:
+  //   k'_n (δ − δ_0) ≥ k_n δ        → loading line,  δ_0 ← (1 − k_n/k'_n) δ
+  //   k'_n (δ − δ_0) ≤ k_n δ − N_c  → adhesive line, δ_0 ← (1 − k_n/k'_n) δ + N_c/k'_n
+  //   otherwise                      → unloading line, δ_0 unchanged
+  // so N_el is clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ) exactly, always inside the band, and
+  // δ_0 never moves on the unloading line. (Choosing on δ_0 instead, δ_0 ← clamp(δ_0, (1 −
+  // k_n/k'_n) δ, …), is the same in exact arithmetic but at a rounding tie moves δ_0 on the
+  // unloading line or puts N_el an ulp outside the band: fuzz_normal_laws found both.) Selects:
+  // Clang compiles them without a jump, GCC 12 with one. Requires δ > 0; a NaN δ_0 stays NaN and
+  // gives a NaN force.
   struct line_choice {
     bool loading, adhesive;
-    Scalar on_line;  // (1 − k_n/k'_n) δ: δ_0 of the unloading line through the loading line
   };
-  COHESIVE_HD line_choice choose_line(Scalar overlap, Scalar offset) const noexcept {
-    const Scalar on_line = offset_slope_ * overlap;
-    const bool loading = offset <= on_line;
-    return {loading, !loading && offset >= on_line + offset_shift_, on_line};
+  COHESIVE_HD line_choice choose_line(Scalar loading, Scalar unloading) const noexcept {
+    const bool on_loading = unloading >= loading;
+    return {on_loading, !on_loading && unloading <= loading - p_.adhesion};
   }
   COHESIVE_HD Scalar update(Scalar overlap, history_type& h) const noexcept {
     const Scalar loading = p_.loading_stiffness * overlap;     // k_n δ
     const Scalar adhesive = loading - p_.adhesion;             // k_n δ − N_c
     const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
-    const line_choice c = choose_line(overlap, h.unloading_offset);
-    h.unloading_offset = c.loading    ? c.on_line
-                         : c.adhesive ? c.on_line + offset_shift_
-                                      : h.unloading_offset;
-    return c.loading ? loading : c.adhesive ? adhesive : unloading;
+    const Scalar on_line = offset_slope_ * overlap;            // δ_0 of the line through k_n δ
+    const line_choice c = choose_line(loading, unloading);
+    const Scalar adhesive_offset = c.adhesive ? on_line + offset_shift_ : h.unloading_offset;
+    h.unloading_offset = c.loading ? on_line : adhesive_offset;
+    return detail::clamp(unloading, adhesive, loading);
   }
 
   params p_;

@@ -56,21 +56,30 @@ struct square_range<float> {
   COHESIVE_HD static constexpr float huge() noexcept { return 0x1p+120f; }
 };
 
+/// stable_norm's rare path, kept out of line so that the common path inlines small.
+template <class Vector>
+COHESIVE_HD inline typename Vector::Scalar stable_norm_scaled(const Vector& v,
+                                                             typename Vector::Scalar sum) noexcept {
+  using S = typename Vector::Scalar;
+  using std::sqrt;
+  if (sum != sum) return sum;  // a NaN component
+  const S scale = v.cwiseAbs().maxCoeff();
+  if (!(scale > S(0)) || scale + scale == scale) return scale;  // 0, or an infinite component
+  return scale * sqrt((v / scale).squaredNorm());
+}
+
 /// |v| = sqrt(Σ v_k²) without under- or overflow of the squares (Blue 1978, the scaling idea of
 /// LAPACK's xNRM2): Eigen's norm() bit for bit when the squared norm lies in square_range
 /// (the common case: one comparison more), otherwise s |v/s| with s = max |v_k|. NaN if a
 /// component is NaN, +inf if one is infinite. `Vector` is an Eigen vector (the header needs no
 /// Eigen include: only the vector layer instantiates this).
 template <class Vector>
-COHESIVE_HD inline typename Vector::Scalar stable_norm(const Vector& v) noexcept {
+COHESIVE_HD COHESIVE_INLINE typename Vector::Scalar stable_norm(const Vector& v) noexcept {
   using S = typename Vector::Scalar;
   using std::sqrt;
   const S sum = v.squaredNorm();
   if (sum > square_range<S>::tiny() && sum < square_range<S>::huge()) return sqrt(sum);
-  if (sum != sum) return sum;  // a NaN component
-  const S scale = v.cwiseAbs().maxCoeff();
-  if (!(scale > S(0)) || scale + scale == scale) return scale;  // 0, or an infinite component
-  return scale * sqrt((v / scale).squaredNorm());
+  return stable_norm_scaled(v, sum);
 }
 
 /// π in the precision of Scalar.

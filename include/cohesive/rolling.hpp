@@ -79,7 +79,10 @@ class rolling_sds {
       // The slider slips: the spring keeps at most what the slider transmits, and never more
       // than its trial stretch (so it cannot store energy that no work put in).
       const Scalar spring_force = p_.stiffness * detail::stable_norm(psi);
-      if (spring_force > f_max) psi *= f_max / spring_force;
+      if (spring_force > f_max) {
+        if (spring_force - spring_force == Scalar(0)) psi *= f_max / spring_force;
+        else detail::coulomb_cap(psi, f_max / p_.stiffness);  // k|s| overflowed: |s| ← F_max/k
+      }
     }
     if constexpr (Power) {
       const Scalar energy_after = detail::spring_energy(p_.stiffness, psi);

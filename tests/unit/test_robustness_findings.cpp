@@ -9,6 +9,7 @@
 #include <cohesive/dmt_hooke_hysteretic.hpp>
 #include <cohesive/geometry.hpp>
 #include <cohesive/jkr_hooke.hpp>
+#include <cohesive/rolling.hpp>
 #include <cohesive/tangential.hpp>
 #include <cohesive/twisting.hpp>
 
@@ -285,6 +286,45 @@ TEST_CASE("F10 (fixed): a sliding spring with a dashpot never gains energy",
   CHECK(power >= 0);
   CHECK(slider.parameters().stiffness *
             std::sqrt(h.spring[0] * h.spring[0] + h.spring[1] * h.spring[1]) <= 1e-300);
+}
+
+TEMPLATE_TEST_CASE("F13 (fixed): a trial stretch beyond the range leaves the spring at F_max/k, not NaN",
+                   "[robustness][findings]", float, double) {
+  // |v_t| dt overflows: the trial spring ξ + v_t dt is infinite (or k|ξ| is), and the slip's
+  // shortening ξ F_max/(k|ξ|) was inf × 0 = NaN, poisoning the history for good. The spring must
+  // end along the trial direction with k|ξ| = F_max, and the next ordinary step stay finite.
+  using T = TestType;
+  using L = std::numeric_limits<T>;
+  const T k = T(2), mu = T(0.5), elastic = T(1);
+  const cohesive::cundall_strack<T, 3> slider(k, T(0), mu);
+  const cohesive::rolling_sds<T, 3> roller(k, T(0), mu);
+  cohesive::contact_geometry<T, 3> g{};
+  g.normal = cohesive::vector_t<T, 3>(0, 0, 1);
+  g.overlap = T(1e-3);
+  g.effective_mass = T(1);
+  g.effective_radius = T(1);
+  for (const T speed : {L::max(), L::max() / T(4), L::max() / T(64)}) {  // finite inputs
+    INFO("speed " << speed);
+    g.tangential_velocity = cohesive::vector_t<T, 3>(speed, 0, 0);
+    g.relative_rotation = cohesive::vector_t<T, 3>(0, speed, 0);  // v_roll = R ω × n along +x
+    typename cohesive::cundall_strack<T, 3>::history_type h{};
+    const auto f = slider.force(g, T(10), elastic, T(0), h);
+    CHECK(std::isfinite(f.norm()));
+    CHECK(f.norm() == Approx(mu * elastic).epsilon(4 * L::epsilon()));
+    CHECK(h.spring[0] == Approx(mu * elastic / k).epsilon(4 * L::epsilon()));
+    CHECK(h.spring[1] == T(0));
+    CHECK(h.spring[2] == T(0));
+    typename cohesive::rolling_sds<T, 3>::history_type hr{};
+    const auto fr = roller.force(g, T(10), elastic, T(0), hr);
+    CHECK(std::isfinite(fr.norm()));
+    CHECK(std::isfinite(hr.displacement[0]));
+    CHECK(k * std::fabs(hr.displacement[0]) == Approx(mu * elastic).epsilon(4 * L::epsilon()));
+    // The next step, at an ordinary velocity, is an ordinary slip.
+    g.tangential_velocity = cohesive::vector_t<T, 3>(T(1), 0, 0);
+    const auto f2 = slider.force(g, T(1e-3), elastic, T(0), h);
+    CHECK(std::isfinite(f2.norm()));
+    CHECK(std::isfinite(h.spring[0]));
+  }
 }
 
 // ---- the hysteretic law's history at the range's edge (no defect) --------------------------------
