@@ -275,6 +275,55 @@ void run(byte_source& in) {
   }
 }
 
+/// Steps one pair with the 3D contact c3 and, for a planar motion, its 2D twin c2, checking each
+/// step and that the two agree. `twist_in_plane`: c3 has a twisting part whose torque lies along
+/// the (in-plane) normal, so only the out-of-plane torque is compared.
+template <class T, class C3, class C2>
+void run_steps(byte_source& in, robustness::verdict& v, motion<T>& m, const scales& s, bool planar,
+               bool wild, ld dt_scale, unsigned steps, const C3& c3, const C2& c2,
+               bool twist_in_plane) {
+  typename C3::history_type h3{};
+  typename C2::history_type h2{};
+  for (unsigned i = 0; i < steps && !in.empty(); ++i) {
+    const ld dt_l = in.below(16) == 0 ? 0 : dt_scale * in.log_uniform(-1, 0);
+    const T dt = to<T>(dt_l);
+    step_motion(in, m, s, planar, wild, dt_l);
+    robustness::pair_state<T, 3> p3;
+    const auto g3 = geometry<T, 3>(v, m, p3);
+    const auto res3 = robustness::check_contact_step(v, c3, g3, dt, h3, p3, !wild);
+    if (planar) {
+      robustness::pair_state<T, 2> p2;
+      const auto g2 = geometry<T, 2>(v, m, p2);
+      const auto res2 = robustness::check_contact_step(v, c2, g2, dt, h2, p2, !wild);
+      // (Both finite: a non-finite 3D-only part, twisting_marshall's a² = R_eff δ overflowing
+      // in a wild input, is the part checks' business.)
+      const bool finite2 = robustness::finite_vector(res2.force) && std::isfinite(res2.torque_i) &&
+                           std::isfinite(res2.torque_j) && robustness::finite_vector(res3.force) &&
+                           robustness::finite_vector(res3.torque_i) &&
+                           robustness::finite_vector(res3.torque_j);
+      v.require(!finite2 || (robustness::same(res2.force[0], res3.force[0]) &&
+                    robustness::same(res2.force[1], res3.force[1]) && res3.force[2] == T(0) &&
+                    robustness::same(res2.torque_i, res3.torque_i[2]) &&
+                    robustness::same(res2.torque_j, res3.torque_j[2]) &&
+                    (twist_in_plane || (res3.torque_i[0] == T(0) && res3.torque_i[1] == T(0)))),
+                "2D contact differs from its planar 3D twin", L(res2.force[0]),
+                L(res3.force[0]));
+      if (!v.ok()) {
+        char text[400];
+        std::snprintf(text, sizeof text,
+                      " [2D F = (%.9g, %.9g), τ = (%.9g, %.9g); 3D F = (%.9g, %.9g, %.9g), τ_i = "
+                      "(%.9g, %.9g, %.9g), τ_j z = %.9g]",
+                      double(res2.force[0]), double(res2.force[1]), double(res2.torque_i),
+                      double(res2.torque_j), double(res3.force[0]), double(res3.force[1]),
+                      double(res3.force[2]), double(res3.torque_i[0]), double(res3.torque_i[1]),
+                      double(res3.torque_i[2]), double(res3.torque_j[2]));
+        v.annotate(text);
+      }
+    }
+    fuzz::require(v);
+  }
+}
+
 template <class Normal, bool A>
 void run_contact(byte_source& in, bool wild) {
   using T = typename Normal::scalar_type;
@@ -325,46 +374,7 @@ void run_contact(byte_source& in, bool wild) {
     using C2 = cohesive::contact<Normal, cohesive::cundall_strack<T, 2>, cohesive::rolling_sds<T, 2>>;
     const C3 c3(law, t3, r3, w3);
     const C2 c2(law, t2, r2);
-    typename C3::history_type h3{};
-    typename C2::history_type h2{};
-    for (unsigned i = 0; i < steps && !in.empty(); ++i) {
-      const ld dt_l = in.below(16) == 0 ? 0 : dt_scale * in.log_uniform(-1, 0);
-      const T dt = to<T>(dt_l);
-      step_motion(in, m, s, planar, wild, dt_l);
-      robustness::pair_state<T, 3> p3;
-      const auto g3 = geometry<T, 3>(v, m, p3);
-      const auto res3 = robustness::check_contact_step(v, c3, g3, dt, h3, p3, !wild);
-      if (planar) {
-        robustness::pair_state<T, 2> p2;
-        const auto g2 = geometry<T, 2>(v, m, p2);
-        const auto res2 = robustness::check_contact_step(v, c2, g2, dt, h2, p2, !wild);
-        // (Both finite: a non-finite 3D-only part, twisting_marshall's a² = R_eff δ overflowing
-        // in a wild input, is the part checks' business.)
-        const bool finite2 = robustness::finite_vector(res2.force) && std::isfinite(res2.torque_i) &&
-                             std::isfinite(res2.torque_j) && robustness::finite_vector(res3.force) &&
-                             robustness::finite_vector(res3.torque_i) &&
-                             robustness::finite_vector(res3.torque_j);
-        v.require(!finite2 || (robustness::same(res2.force[0], res3.force[0]) &&
-                      robustness::same(res2.force[1], res3.force[1]) && res3.force[2] == T(0) &&
-                      robustness::same(res2.torque_i, res3.torque_i[2]) &&
-                      robustness::same(res2.torque_j, res3.torque_j[2]) &&
-                      res3.torque_i[0] == T(0) && res3.torque_i[1] == T(0)),
-                  "2D contact differs from its planar 3D twin", L(res2.force[0]),
-                  L(res3.force[0]));
-        if (!v.ok()) {
-          char text[400];
-          std::snprintf(text, sizeof text,
-                        " [2D F = (%.9g, %.9g), τ = (%.9g, %.9g); 3D F = (%.9g, %.9g, %.9g), τ_i = "
-                        "(%.9g, %.9g, %.9g), τ_j z = %.9g]",
-                        double(res2.force[0]), double(res2.force[1]), double(res2.torque_i),
-                        double(res2.torque_j), double(res3.force[0]), double(res3.force[1]),
-                        double(res3.force[2]), double(res3.torque_i[0]), double(res3.torque_i[1]),
-                        double(res3.torque_i[2]), double(res3.torque_j[2]));
-          v.annotate(text);
-        }
-      }
-      fuzz::require(v);
-    }
+    run_steps(in, v, m, s, planar, wild, dt_scale, steps, c3, c2, /*twist_in_plane=*/false);
   } else {
     const auto t3 = make_viscous<T, 3>(in, wild, s);
     const cohesive::viscous_coulomb<T, 2> t2(t3.parameters().damping, t3.parameters().friction,
@@ -376,45 +386,7 @@ void run_contact(byte_source& in, bool wild) {
     using C2 = cohesive::contact<Normal, cohesive::viscous_coulomb<T, 2>>;
     const C3 c3(law, t3, cohesive::none{}, w3);
     const C2 c2(law, t2);
-    typename C3::history_type h3{};
-    typename C2::history_type h2{};
-    for (unsigned i = 0; i < steps && !in.empty(); ++i) {
-      const ld dt_l = in.below(16) == 0 ? 0 : dt_scale * in.log_uniform(-1, 0);
-      const T dt = to<T>(dt_l);
-      step_motion(in, m, s, planar, wild, dt_l);
-      robustness::pair_state<T, 3> p3;
-      const auto g3 = geometry<T, 3>(v, m, p3);
-      const auto res3 = robustness::check_contact_step(v, c3, g3, dt, h3, p3, !wild);
-      if (planar) {
-        robustness::pair_state<T, 2> p2;
-        const auto g2 = geometry<T, 2>(v, m, p2);
-        const auto res2 = robustness::check_contact_step(v, c2, g2, dt, h2, p2, !wild);
-        // (Both finite: a non-finite 3D-only part, twisting_marshall's a² = R_eff δ overflowing
-        // in a wild input, is the part checks' business.)
-        const bool finite2 = robustness::finite_vector(res2.force) && std::isfinite(res2.torque_i) &&
-                             std::isfinite(res2.torque_j) && robustness::finite_vector(res3.force) &&
-                             robustness::finite_vector(res3.torque_i) &&
-                             robustness::finite_vector(res3.torque_j);
-        v.require(!finite2 || (robustness::same(res2.force[0], res3.force[0]) &&
-                      robustness::same(res2.force[1], res3.force[1]) && res3.force[2] == T(0) &&
-                      robustness::same(res2.torque_i, res3.torque_i[2]) &&
-                      robustness::same(res2.torque_j, res3.torque_j[2])),
-                  "2D contact differs from its planar 3D twin", L(res2.force[0]),
-                  L(res3.force[0]));
-        if (!v.ok()) {
-          char text[400];
-          std::snprintf(text, sizeof text,
-                        " [2D F = (%.9g, %.9g), τ = (%.9g, %.9g); 3D F = (%.9g, %.9g, %.9g), τ_i = "
-                        "(%.9g, %.9g, %.9g), τ_j z = %.9g]",
-                        double(res2.force[0]), double(res2.force[1]), double(res2.torque_i),
-                        double(res2.torque_j), double(res3.force[0]), double(res3.force[1]),
-                        double(res3.force[2]), double(res3.torque_i[0]), double(res3.torque_i[1]),
-                        double(res3.torque_i[2]), double(res3.torque_j[2]));
-          v.annotate(text);
-        }
-      }
-      fuzz::require(v);
-    }
+    run_steps(in, v, m, s, planar, wild, dt_scale, steps, c3, c2, /*twist_in_plane=*/true);
   }
 }
 
