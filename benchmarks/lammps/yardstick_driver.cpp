@@ -18,6 +18,9 @@
 //   dmt_history/soa  dmt_history through batch.hpp's batch_evaluate: per step make_geometry
 //                  into arrays, batch_evaluate, forces and torques scattered to the atoms
 //   dmt_history/soa_kernel  batch_evaluate alone, on geometry computed once
+//   hooke_history/pairs, dmt_history/pairs  the model through batch_evaluate_pairs: geometry
+//                  and contact in SIMD lanes from the pair list and the atom arrays, results
+//                  added to the atoms (what a pair style would call)
 //   hooke/plain    the hooke model written out in plain doubles (a diagnostic: the same
 //                  arithmetic without the library, docs/lammps.md)
 //   dmt_history/1div  dmt_history with one_division_geometry instead of make_geometry (a
@@ -27,6 +30,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -370,6 +374,64 @@ timing time_soa(scene& s,
   return {median(cpu) * per, median(wall) * per};
 }
 
+/// A whole model through batch.hpp's batch_evaluate_pairs: the pair list as two index arrays
+/// (LAMMPS's i and j), the atoms' own arrays, the histories as arrays by pair: geometry and
+/// contact in SIMD lanes, forces and torques added to the atoms. `check` compares one step with
+/// the scalar loop (time_contact's) and returns the largest |difference| / |force| scale.
+template <class Normal>
+timing time_pairs(scene& s,
+                  const cohesive::contact<Normal, cohesive::cundall_strack<double, 3>>& law,
+                  double dt, int steps, int repeats, double& checksum) {
+  const std::size_t n = s.pairs.size();
+  atoms& a = s.a;
+  std::vector<int> first(n), second(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    first[c] = static_cast<int>(s.pairs[c].i);
+    second[c] = static_cast<int>(s.pairs[c].j);
+  }
+  std::vector<double> spring(3 * n, 0.0), offset(n, 0.0);
+  const cohesive::batch_contact_history<double, 3> h{
+      offset.data(), {spring.data(), spring.data() + n, spring.data() + 2 * n}};
+  const cohesive::batch_atoms<double, 3> view{a.x.data(),      a.v.data(),     a.omega.data(),
+                                              a.radius.data(), a.mass.data(),  a.force.data(),
+                                              a.torque.data()};
+  std::vector<double> cpu, wall;
+  for (int r = 0; r < repeats; ++r) {
+    const double c0 = thread_seconds(), w0 = wall_seconds();
+    for (int step = 0; step < steps; ++step) {
+      std::fill(a.force.begin(), a.force.end(), 0.0);
+      std::fill(a.torque.begin(), a.torque.end(), 0.0);
+      cohesive::batch_evaluate_pairs(law, n, first.data(), second.data(), view, dt, h);
+    }
+    cpu.push_back(thread_seconds() - c0);
+    wall.push_back(wall_seconds() - w0);
+    checksum += a.force[0] + a.torque[1];
+  }
+  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(n));
+  return {median(cpu) * per, median(wall) * per};
+}
+
+/// The largest difference, over all atoms and components, between the forces and torques of
+/// `steps` steps of the scalar pair loop and of batch_evaluate_pairs from fresh histories,
+/// relative to the largest force (torque: the largest torque): a check that the two timed
+/// loops compute the same thing.
+template <class Contact>
+double pairs_difference(scene& s, const Contact& law, double dt, int steps) {
+  atoms& a = s.a;
+  double unused = 0.0;
+  time_contact(s, law, dt, steps, 1, unused);
+  const std::vector<double> f_scalar = a.force, t_scalar = a.torque;
+  time_pairs(s, law, dt, steps, 1, unused);
+  double f_max = 0.0, t_max = 0.0, f_diff = 0.0, t_diff = 0.0;
+  for (std::size_t k = 0; k < a.force.size(); ++k) {
+    f_max = std::max(f_max, std::fabs(f_scalar[k]));
+    t_max = std::max(t_max, std::fabs(t_scalar[k]));
+    f_diff = std::max(f_diff, std::fabs(a.force[k] - f_scalar[k]));
+    t_diff = std::max(t_diff, std::fabs(a.torque[k] - t_scalar[k]));
+  }
+  return std::max(f_diff / f_max, t_max > 0.0 ? t_diff / t_max : 0.0);
+}
+
 /// The normal force alone through batch.hpp, on δ, δ̇, m_eff precomputed once.
 timing time_batch(const scene& s, const cohesive::dmt_hertz<double>& law, int steps, int repeats,
                   double& checksum) {
@@ -474,12 +536,20 @@ int main(int argc, char** argv) {
     report("dmt_history/soa_kernel", time_soa(s, cohesive::contact<cohesive::dmt_hertz<double>,
                                                 cohesive::cundall_strack<double, 3>>(dmt, spring_dmt),
                                                 dt, steps, repeats, true, checksum));
+    const cohesive::contact<cohesive::jkr_hooke<double>, cohesive::cundall_strack<double, 3>>
+        hooke_history(hooke, spring_hooke);
+    const cohesive::contact<cohesive::dmt_hertz<double>, cohesive::cundall_strack<double, 3>>
+        dmt_history(dmt, spring_dmt);
+    report("hooke_history/pairs", time_pairs(s, hooke_history, dt, steps, repeats, checksum));
+    report("dmt_history/pairs", time_pairs(s, dmt_history, dt, steps, repeats, checksum));
     report("hooke/plain", time_plain_hooke(s, p["kn"], p["gn"], hooke_rate, p["mu"], steps,
                                            repeats, checksum));
     report("dmt_history/1div", time_contact(s, cohesive::contact<cohesive::dmt_hertz<double>,
                                               cohesive::cundall_strack<double, 3>>(dmt, spring_dmt),
                                               dt, steps, repeats, checksum,
                                               geometry_kind::one_division));
+    std::printf("# pairs vs scalar loop, 10 steps, max |difference|/max |value|: hooke_history %.1e, dmt_history %.1e\n",
+                pairs_difference(s, hooke_history, dt, 10), pairs_difference(s, dmt_history, dt, 10));
     std::printf("# checksum %.6e\n", checksum);
   } catch (const std::exception& e) {
     std::cerr << "yardstick_driver: " << e.what() << "\n";

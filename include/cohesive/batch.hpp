@@ -107,6 +107,45 @@ inline Packet lane_min(const Packet& a, const Packet& b) noexcept {
   return Eigen::internal::pselect(Eigen::internal::pcmp_lt(b, a), b, a);
 }
 
+/// Whether any lane of a comparison's mask is set (Eigen's generic predux_any sums the lanes,
+/// and its AVX-512 horizontal sum trips GCC 12's PR 105593 warning).
+template <class Packet>
+inline bool lane_any(const Packet& mask) noexcept {
+  using Scalar = typename Eigen::internal::unpacket_traits<Packet>::type;
+  constexpr int width = Eigen::internal::unpacket_traits<Packet>::size;
+  Scalar lane[width];
+  Eigen::internal::pstoreu(lane, mask);
+  bool any = false;
+  for (int k = 0; k < width; ++k) any = any || lane[k] != Scalar(0) || lane[k] != lane[k];
+  return any;
+}
+#if defined(EIGEN_VECTORIZE_SSE2)
+inline bool lane_any(const Eigen::internal::Packet4f& mask) noexcept {
+  return _mm_movemask_ps(mask) != 0;
+}
+inline bool lane_any(const Eigen::internal::Packet2d& mask) noexcept {
+  return _mm_movemask_pd(mask) != 0;
+}
+#endif
+#if defined(EIGEN_VECTORIZE_AVX)
+inline bool lane_any(const Eigen::internal::Packet8f& mask) noexcept {
+  return _mm256_movemask_ps(mask) != 0;
+}
+inline bool lane_any(const Eigen::internal::Packet4d& mask) noexcept {
+  return _mm256_movemask_pd(mask) != 0;
+}
+#endif
+#if defined(EIGEN_VECTORIZE_AVX512)
+inline bool lane_any(const Eigen::internal::Packet16f& mask) noexcept {
+  const __m512i bits = _mm512_castps_si512(mask);
+  return _mm512_test_epi32_mask(bits, bits) != 0;
+}
+inline bool lane_any(const Eigen::internal::Packet8d& mask) noexcept {
+  const __m512i bits = _mm512_castpd_si512(mask);
+  return _mm512_test_epi64_mask(bits, bits) != 0;
+}
+#endif
+
 /// sqrt(max(δ, 0)) lane by lane (math.hpp's sqrt_nonneg): 0 for δ ≤ 0 and for NaN.
 template <class Packet>
 inline Packet packet_sqrt_nonneg(const Packet& d) noexcept {
@@ -323,6 +362,31 @@ inline Packet packet_critical_normal_force(coulomb_limit rule, const Packet& ela
   return pabs(padd(elastic, pmul(pset1<Packet>(Scalar(2)), adhesion)));
 }
 
+/// contact::evaluate of one contact whose histories live in the arrays `h` at index i (read,
+/// then written back): the scalar path of the batch loops.
+template <class Normal, int Dim>
+contact_result<typename Normal::scalar_type, Dim> evaluate_with_array_history(
+    const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c,
+    const contact_geometry<typename Normal::scalar_type, Dim>& g, typename Normal::scalar_type dt,
+    const batch_contact_history<typename Normal::scalar_type, Dim>& h, std::size_t i) noexcept {
+  using S = typename Normal::scalar_type;
+  using C = contact<Normal, cundall_strack<S, Dim>>;
+  using H = typename C::history_type;
+  H hist{};
+  typename cundall_strack<S, Dim>::history_type spring_scratch{};
+  auto& spring = hist.H::tangential_slot::ref(spring_scratch);
+  for (int k = 0; k < Dim; ++k) spring.spring[k] = h.spring[k][i];
+  typename Normal::history_type normal_scratch{};
+  auto& hn = hist.H::normal_slot::ref(normal_scratch);
+  if constexpr (!std::is_empty<typename Normal::history_type>::value)
+    hn.unloading_offset = h.unloading_offset[i];
+  const contact_result<S, Dim> r = c.evaluate(g, dt, hist);
+  for (int k = 0; k < Dim; ++k) h.spring[k][i] = spring.spring[k];
+  if constexpr (!std::is_empty<typename Normal::history_type>::value)
+    h.unloading_offset[i] = hn.unloading_offset;
+  return r;
+}
+
 /// The scalar contact i of a batch, through contact::evaluate (the tail of the loop).
 template <class Normal, int Dim>
 void batch_contact_one(const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c,
@@ -331,7 +395,6 @@ void batch_contact_one(const contact<Normal, cundall_strack<typename Normal::sca
                        const batch_contact_history<typename Normal::scalar_type, Dim>& h,
                        const batch_contact_result<typename Normal::scalar_type, Dim>& out) noexcept {
   using S = typename Normal::scalar_type;
-  using C = contact<Normal, cundall_strack<S, Dim>>;
   contact_geometry<S, Dim> one{};
   for (int k = 0; k < Dim; ++k) {
     one.normal[k] = g.normal[k][i];
@@ -344,20 +407,8 @@ void batch_contact_one(const contact<Normal, cundall_strack<typename Normal::sca
   one.effective_mass = g.effective_mass[i];
   one.effective_radius = S(0);  // not read by a normal + tangential contact
   one.relative_rotation = zero_angular<S, Dim>();
-  using H = typename C::history_type;
-  H hist{};
-  typename cundall_strack<S, Dim>::history_type spring_scratch{};
-  auto& spring = hist.H::tangential_slot::ref(spring_scratch);
-  for (int k = 0; k < Dim; ++k) spring.spring[k] = h.spring[k][i];
-  typename Normal::history_type normal_scratch{};
-  auto& hn = hist.H::normal_slot::ref(normal_scratch);
-  if constexpr (!std::is_empty<typename Normal::history_type>::value)
-    hn.unloading_offset = h.unloading_offset[i];
-  const contact_result<S, Dim> r = c.evaluate(one, dt, hist);
-  for (int k = 0; k < Dim; ++k) {
-    out.force[k][i] = r.force[k];
-    h.spring[k][i] = spring.spring[k];
-  }
+  const contact_result<S, Dim> r = evaluate_with_array_history(c, one, dt, h, i);
+  for (int k = 0; k < Dim; ++k) out.force[k][i] = r.force[k];
   if constexpr (Dim == 3) {
     for (int k = 0; k < 3; ++k) {
       out.torque_i[k][i] = r.torque_i[k];
@@ -368,9 +419,99 @@ void batch_contact_one(const contact<Normal, cundall_strack<typename Normal::sca
     out.torque_j[0][i] = r.torque_j;
   }
   out.normal_force[i] = r.normal_force;
-  if constexpr (!std::is_empty<typename Normal::history_type>::value)
-    h.unloading_offset[i] = hn.unloading_offset;
 }
+
+/// One packet of contacts through contact<Normal, cundall_strack>::evaluate (contact.hpp steps
+/// 1–2; tangential.hpp steps 1–4), branch-free; the body of batch_evaluate and of
+/// batch_evaluate_pairs. In: the geometry's fields as packets; in and out: δ_0 (hysteretic law)
+/// and ξ; out: force on i, torques on i and j, N. Lanes with δ ≤ 0 (or NaN) give zeros and fresh
+/// histories, whatever their other fields hold.
+template <class Normal, int Dim>
+struct packet_contact {
+  using S = typename Normal::scalar_type;
+  using P = typename packet_info<S>::packet;
+  static constexpr int A = Dim == 3 ? 3 : 1;
+  static constexpr bool has_history = packet_normal<Normal>::has_history;
+  packet_normal<Normal> normal;
+  coulomb_limit limit;
+  P zero, one, kt, gt, mu, nc, step;
+
+  packet_contact(const contact<Normal, cundall_strack<S, Dim>>& c, S dt) noexcept
+      : normal(c.normal()),
+        limit(c.tangential().parameters().limit),
+        zero(Eigen::internal::pset1<P>(S(0))),
+        one(Eigen::internal::pset1<P>(S(1))),
+        kt(Eigen::internal::pset1<P>(c.tangential().parameters().stiffness)),
+        gt(Eigen::internal::pset1<P>(c.tangential().parameters().damping)),
+        mu(Eigen::internal::pset1<P>(c.tangential().parameters().friction)),
+        nc(Eigen::internal::pset1<P>(c.normal().adhesion())),
+        step(Eigen::internal::pset1<P>(dt)) {}
+
+  COHESIVE_INLINE void operator()(const P (&nv)[Dim], const P& d, const P& rate, const P (&vt)[Dim], const P& ai,
+                  const P& aj, const P& m, P& d0, P (&xi)[Dim], P (&force)[Dim], P (&ti)[A],
+                  P (&tj)[A], P& normal_force) const noexcept {
+    using namespace Eigen::internal;
+    const P contact = pcmp_lt(zero, d);
+    // 1. normal (contact.hpp step 1)
+    P elastic, damping;
+    normal.parts(d, rate, m, d0, elastic, damping);
+    const P total = padd(elastic, damping);
+    // 2. tangential (tangential.hpp steps 1–4)
+    P xn = zero, old2 = zero;
+    for (int k = 0; k < Dim; ++k) {
+      xn = padd(xn, pmul(xi[k], nv[k]));
+      old2 = padd(old2, pmul(xi[k], xi[k]));
+    }
+    P new2 = zero;
+    for (int k = 0; k < Dim; ++k) {
+      xi[k] = psub(xi[k], pmul(xn, nv[k]));
+      new2 = padd(new2, pmul(xi[k], xi[k]));
+    }
+    // step 1: rescaled to the old length; ξ = 0 where the projection vanished
+    const P rescale = pand(pcmp_lt(zero, new2), exact_sqrt(pdiv(old2, new2)));
+    const P mg = pmul(m, gt);
+    P f[Dim];
+    P f2 = zero;
+    for (int k = 0; k < Dim; ++k) {
+      xi[k] = padd(pmul(xi[k], rescale), pmul(vt[k], step));         // step 2
+      f[k] = psub(pnegate(pmul(kt, xi[k])), pmul(mg, vt[k]));        // step 3
+      f2 = padd(f2, pmul(f[k], f[k]));
+    }
+    const P f_max = pmul(mu, packet_critical_normal_force<S>(limit, elastic, nc));
+    const P slip = pcmp_lt(pmul(f_max, f_max), f2);                  // step 4
+    const P f_scale = pselect(slip, pdiv(f_max, exact_sqrt(f2)), one);
+    P xi2 = zero;
+    for (int k = 0; k < Dim; ++k) {
+      f[k] = pmul(f[k], f_scale);
+      xi2 = padd(xi2, pmul(xi[k], xi[k]));
+    }
+    const P spring_force = pmul(kt, exact_sqrt(xi2));
+    const P shorten = pand(slip, pcmp_lt(f_max, spring_force));
+    const P xi_scale = pselect(shorten, pdiv(f_max, spring_force), one);
+    for (int k = 0; k < Dim; ++k) {
+      xi[k] = pand(contact, pmul(xi[k], xi_scale));
+      f[k] = pand(contact, f[k]);
+      force[k] = padd(pand(contact, pmul(total, nv[k])), f[k]);
+    }
+    // torques −a_i n × F_t and −a_j n × F_t (contact.hpp step 2); masked, so that the unread
+    // fields of a lane out of contact (even NaN) leave zeros
+    if constexpr (Dim == 3) {
+      const P nxf[3] = {psub(pmul(nv[1], f[2]), pmul(nv[2], f[1])),
+                        psub(pmul(nv[2], f[0]), pmul(nv[0], f[2])),
+                        psub(pmul(nv[0], f[1]), pmul(nv[1], f[0]))};
+      for (int k = 0; k < 3; ++k) {
+        ti[k] = pand(contact, pnegate(pmul(ai, nxf[k])));
+        tj[k] = pand(contact, pnegate(pmul(aj, nxf[k])));
+      }
+    } else {
+      const P nxf = psub(pmul(nv[0], f[1]), pmul(nv[1], f[0]));
+      ti[0] = pand(contact, pnegate(pmul(ai, nxf)));
+      tj[0] = pand(contact, pnegate(pmul(aj, nxf)));
+    }
+    normal_force = pand(contact, total);
+    if constexpr (has_history) d0 = pand(contact, d0);
+  }
+};
 
 }  // namespace detail
 
@@ -393,85 +534,275 @@ void batch_evaluate(const contact<Normal, cundall_strack<typename Normal::scalar
   if constexpr (info::vectorised) {
     using namespace Eigen::internal;
     using P = typename info::packet;
-    const detail::packet_normal<Normal> normal(c.normal());
-    const typename cundall_strack<S, Dim>::params& t = c.tangential().parameters();
-    const P zero = pset1<P>(S(0)), one = pset1<P>(S(1));
-    const P kt = pset1<P>(t.stiffness), gt = pset1<P>(t.damping), mu = pset1<P>(t.friction);
-    const P nc = pset1<P>(c.normal().adhesion()), step = pset1<P>(dt);
+    using kernel_type = detail::packet_contact<Normal, Dim>;
+    constexpr int A = kernel_type::A;
+    const kernel_type kernel(c, dt);
     for (; i + info::width <= n; i += info::width) {
-      const P d = ploadu<P>(g.overlap + i);
-      const P contact = pcmp_lt(zero, d);
-      const P m = ploadu<P>(g.effective_mass + i);
-      // 1. normal (contact.hpp step 1)
-      P d0 = zero, elastic, damping;
-      if constexpr (detail::packet_normal<Normal>::has_history)
-        d0 = ploadu<P>(h.unloading_offset + i);
-      normal.parts(d, ploadu<P>(g.overlap_rate + i), m, d0, elastic, damping);
-      const P total = padd(elastic, damping);
-      // 2. tangential (tangential.hpp steps 1–4)
-      P nv[Dim], xi[Dim], vt[Dim];
-      P xn = zero, old2 = zero;
+      P nv[Dim], vt[Dim], xi[Dim], force[Dim], ti[A], tj[A], normal_force;
       for (int k = 0; k < Dim; ++k) {
         nv[k] = ploadu<P>(g.normal[k] + i);
-        xi[k] = ploadu<P>(h.spring[k] + i);
         vt[k] = ploadu<P>(g.tangential_velocity[k] + i);
-        xn = padd(xn, pmul(xi[k], nv[k]));
-        old2 = padd(old2, pmul(xi[k], xi[k]));
+        xi[k] = ploadu<P>(h.spring[k] + i);
       }
-      P new2 = zero;
+      P d0 = kernel.zero;
+      if constexpr (kernel_type::has_history) d0 = ploadu<P>(h.unloading_offset + i);
+      kernel(nv, ploadu<P>(g.overlap + i), ploadu<P>(g.overlap_rate + i), vt,
+             ploadu<P>(g.arm_i + i), ploadu<P>(g.arm_j + i), ploadu<P>(g.effective_mass + i), d0,
+             xi, force, ti, tj, normal_force);
       for (int k = 0; k < Dim; ++k) {
-        xi[k] = psub(xi[k], pmul(xn, nv[k]));
-        new2 = padd(new2, pmul(xi[k], xi[k]));
+        pstoreu(h.spring[k] + i, xi[k]);
+        pstoreu(out.force[k] + i, force[k]);
       }
-      // step 1: rescaled to the old length; ξ = 0 where the projection vanished
-      const P rescale = pand(pcmp_lt(zero, new2), detail::exact_sqrt(pdiv(old2, new2)));
-      const P mg = pmul(m, gt);
-      P f[Dim];
-      P f2 = zero;
-      for (int k = 0; k < Dim; ++k) {
-        xi[k] = padd(pmul(xi[k], rescale), pmul(vt[k], step));         // step 2
-        f[k] = psub(pnegate(pmul(kt, xi[k])), pmul(mg, vt[k]));        // step 3
-        f2 = padd(f2, pmul(f[k], f[k]));
+      for (int k = 0; k < A; ++k) {
+        pstoreu(out.torque_i[k] + i, ti[k]);
+        pstoreu(out.torque_j[k] + i, tj[k]);
       }
-      const P f_max = pmul(mu, detail::packet_critical_normal_force<S>(t.limit, elastic, nc));
-      const P slip = pcmp_lt(pmul(f_max, f_max), f2);                  // step 4
-      const P f_scale = pselect(slip, pdiv(f_max, detail::exact_sqrt(f2)), one);
-      P xi2 = zero;
-      for (int k = 0; k < Dim; ++k) {
-        f[k] = pmul(f[k], f_scale);
-        xi2 = padd(xi2, pmul(xi[k], xi[k]));
-      }
-      const P spring_force = pmul(kt, detail::exact_sqrt(xi2));
-      const P shorten = pand(slip, pcmp_lt(f_max, spring_force));
-      const P xi_scale = pselect(shorten, pdiv(f_max, spring_force), one);
-      P force[Dim];
-      for (int k = 0; k < Dim; ++k) {
-        pstoreu(h.spring[k] + i, pand(contact, pmul(xi[k], xi_scale)));
-        force[k] = pand(contact, f[k]);
-        pstoreu(out.force[k] + i, padd(pand(contact, pmul(total, nv[k])), force[k]));
-      }
-      // torques −a_i n × F_t and −a_j n × F_t (contact.hpp step 2); masked, so that the
-      // unread fields of a lane out of contact (even NaN) leave zeros
-      const P ai = ploadu<P>(g.arm_i + i), aj = ploadu<P>(g.arm_j + i);
-      if constexpr (Dim == 3) {
-        const P nxf[3] = {psub(pmul(nv[1], force[2]), pmul(nv[2], force[1])),
-                          psub(pmul(nv[2], force[0]), pmul(nv[0], force[2])),
-                          psub(pmul(nv[0], force[1]), pmul(nv[1], force[0]))};
-        for (int k = 0; k < 3; ++k) {
-          pstoreu(out.torque_i[k] + i, pand(contact, pnegate(pmul(ai, nxf[k]))));
-          pstoreu(out.torque_j[k] + i, pand(contact, pnegate(pmul(aj, nxf[k]))));
-        }
-      } else {
-        const P nxf = psub(pmul(nv[0], force[1]), pmul(nv[1], force[0]));
-        pstoreu(out.torque_i[0] + i, pand(contact, pnegate(pmul(ai, nxf))));
-        pstoreu(out.torque_j[0] + i, pand(contact, pnegate(pmul(aj, nxf))));
-      }
-      pstoreu(out.normal_force + i, pand(contact, total));
-      if constexpr (detail::packet_normal<Normal>::has_history)
-        pstoreu(h.unloading_offset + i, pand(contact, d0));
+      pstoreu(out.normal_force + i, normal_force);
+      if constexpr (kernel_type::has_history) pstoreu(h.unloading_offset + i, d0);
     }
   }
   for (; i < n; ++i) detail::batch_contact_one(c, i, g, dt, h, out);
+}
+
+// ---- whole contacts from a host's pair list ------------------------------------------------
+
+/// A host's atom arrays, atom after atom (LAMMPS's x[i][k], v, omega, f, torque): Dim scalars
+/// per atom for the position, the velocity and the force, 3 in 3D and 1 in 2D for the angular
+/// velocity and the torque; one scalar per atom for the radius and the mass. `force` and
+/// `torque` are accumulated into, not overwritten.
+template <class Scalar, int Dim>
+struct batch_atoms {
+  static constexpr int angular_components = Dim == 3 ? 3 : 1;
+  const Scalar* position;
+  const Scalar* velocity;
+  const Scalar* angular_velocity;
+  const Scalar* radius;
+  const Scalar* mass;
+  Scalar* force;
+  Scalar* torque;
+};
+
+namespace detail {
+
+/// One block of pairs gathered into lanes: the differences d = x_i − x_j and Δv = v_i − v_j,
+/// both spins, radii and masses in; the forces and torques out. Small enough for L1 (a 3D
+/// double block is 12.8 kB), aligned for packet loads.
+template <class Scalar, int Dim>
+struct pair_block {
+  static constexpr std::size_t size = 64;
+  static constexpr int A = Dim == 3 ? 3 : 1;
+  alignas(64) Scalar d[Dim][size];
+  alignas(64) Scalar dv[Dim][size];
+  alignas(64) Scalar wi[A][size];
+  alignas(64) Scalar wj[A][size];
+  alignas(64) Scalar ri[size];
+  alignas(64) Scalar rj[size];
+  alignas(64) Scalar mi[size];
+  alignas(64) Scalar mj[size];
+  alignas(64) Scalar force[Dim][size];
+  alignas(64) Scalar ti[A][size];
+  alignas(64) Scalar tj[A][size];
+};
+
+/// Contact c of a block through the scalar make_geometry (geometry_from_differences) and
+/// contact::evaluate: the tail of a block, and a packet with a lane out of the common range.
+template <class Normal, int Dim>
+void pair_one(const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c,
+              pair_block<typename Normal::scalar_type, Dim>& b, std::size_t k,
+              typename Normal::scalar_type dt,
+              const batch_contact_history<typename Normal::scalar_type, Dim>& h,
+              std::size_t pair) noexcept {
+  using S = typename Normal::scalar_type;
+  vector_t<S, Dim> d, dv;
+  for (int q = 0; q < Dim; ++q) {
+    d[q] = b.d[q][k];
+    dv[q] = b.dv[q][k];
+  }
+  angular_t<S, Dim> wi, wj;
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) {
+      wi[q] = b.wi[q][k];
+      wj[q] = b.wj[q][k];
+    }
+  } else {
+    wi = b.wi[0][k];
+    wj = b.wj[0][k];
+  }
+  const contact_geometry<S, Dim> g =
+      geometry_from_differences<S, Dim>(d, dv, wi, wj, b.ri[k], b.rj[k], b.mi[k], b.mj[k]);
+  const contact_result<S, Dim> r = evaluate_with_array_history(c, g, dt, h, pair);
+  for (int q = 0; q < Dim; ++q) b.force[q][k] = r.force[q];
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) {
+      b.ti[q][k] = r.torque_i[q];
+      b.tj[q][k] = r.torque_j[q];
+    }
+  } else {
+    b.ti[0][k] = r.torque_i;
+    b.tj[0][k] = r.torque_j;
+  }
+}
+
+/// Packet k..k+width of a block: make_geometry (geometry_from_differences) in lanes, then the
+/// contact. Returns false, computing nothing, if a lane leaves make_geometry's common path
+/// (|d|² outside square_range, a NaN, or an infinite mass), which the caller then takes lane by
+/// lane through pair_one.
+template <class Normal, int Dim>
+COHESIVE_INLINE bool pair_packet(const packet_contact<Normal, Dim>& kernel,
+                 pair_block<typename Normal::scalar_type, Dim>& b, std::size_t k,
+                 const batch_contact_history<typename Normal::scalar_type, Dim>& h,
+                 std::size_t pair) noexcept {
+  using namespace Eigen::internal;
+  using S = typename Normal::scalar_type;
+  using P = typename packet_info<S>::packet;
+  constexpr int A = Dim == 3 ? 3 : 1;
+  const P zero = kernel.zero;
+  P d[Dim], sum = zero;
+  for (int q = 0; q < Dim; ++q) {
+    d[q] = pload<P>(b.d[q] + k);
+    sum = padd(sum, pmul(d[q], d[q]));
+  }
+  const P mi = pload<P>(b.mi + k), mj = pload<P>(b.mj + k);
+  // make_geometry's common path: tiny < |d|² < huge (stable_norm's sqrt of the sum, 1/r for n)
+  // and finite or non-positive masses (harmonic's formula, not its infinite-mass limit)
+  const P in_range = pand(pcmp_lt(pset1<P>(square_range<S>::tiny()), sum),
+                          pcmp_lt(sum, pset1<P>(square_range<S>::huge())));
+  const P infinite_i = pandnot(pcmp_lt(zero, mi), pcmp_eq(psub(mi, mi), zero));
+  const P infinite_j = pandnot(pcmp_lt(zero, mj), pcmp_eq(psub(mj, mj), zero));
+  if (lane_any(por(pandnot(ptrue(sum), in_range), por(infinite_i, infinite_j)))) return false;
+  const P r = exact_sqrt(sum);
+  const P inverse = pdiv(kernel.one, r);
+  P nv[Dim];
+  for (int q = 0; q < Dim; ++q) nv[q] = pmul(d[q], inverse);
+  const P ri = pload<P>(b.ri + k), rj = pload<P>(b.rj + k);
+  const P overlap = psub(padd(ri, rj), r);
+  const P half_overlap = pmul(overlap, pset1<P>(S(0.5)));  // δ/2, exact as the scalar δ/2
+  const P ai = psub(ri, half_overlap), aj = psub(rj, half_overlap);
+  // v_c = Δv − (a_i ω_i + a_j ω_j) × n; δ̇ = −v_c·n; v_t = v_c − (v_c·n) n
+  P vc[Dim];
+  if constexpr (Dim == 3) {
+    P w[3];
+    for (int q = 0; q < 3; ++q)
+      w[q] = padd(pmul(ai, pload<P>(b.wi[q] + k)), pmul(aj, pload<P>(b.wj[q] + k)));
+    const P wxn[3] = {psub(pmul(w[1], nv[2]), pmul(w[2], nv[1])),
+                      psub(pmul(w[2], nv[0]), pmul(w[0], nv[2])),
+                      psub(pmul(w[0], nv[1]), pmul(w[1], nv[0]))};
+    for (int q = 0; q < 3; ++q) vc[q] = psub(pload<P>(b.dv[q] + k), wxn[q]);
+  } else {
+    const P w = padd(pmul(ai, pload<P>(b.wi[0] + k)), pmul(aj, pload<P>(b.wj[0] + k)));
+    vc[0] = psub(pload<P>(b.dv[0] + k), pnegate(pmul(w, nv[1])));
+    vc[1] = psub(pload<P>(b.dv[1] + k), pmul(w, nv[0]));
+  }
+  P vn = pmul(vc[0], nv[0]);
+  for (int q = 1; q < Dim; ++q) vn = padd(vn, pmul(vc[q], nv[q]));
+  P vt[Dim];
+  for (int q = 0; q < Dim; ++q) vt[q] = psub(vc[q], pmul(vn, nv[q]));
+  // m_eff = lo (hi/(lo + hi)), lo the smaller (detail::harmonic)
+  const P i_smaller = pcmp_lt(mi, mj);
+  const P lo = pselect(i_smaller, mi, mj), hi = pselect(i_smaller, mj, mi);
+  const P m = pmul(lo, pdiv(hi, padd(lo, hi)));
+
+  P xi[Dim], force[Dim], ti[A], tj[A], normal_force;
+  for (int q = 0; q < Dim; ++q) xi[q] = ploadu<P>(h.spring[q] + pair);
+  P d0 = zero;
+  if constexpr (packet_contact<Normal, Dim>::has_history) d0 = ploadu<P>(h.unloading_offset + pair);
+  kernel(nv, overlap, pnegate(vn), vt, ai, aj, m, d0, xi, force, ti, tj, normal_force);
+  for (int q = 0; q < Dim; ++q) {
+    pstoreu(h.spring[q] + pair, xi[q]);
+    pstore(b.force[q] + k, force[q]);
+  }
+  for (int q = 0; q < A; ++q) {
+    pstore(b.ti[q] + k, ti[q]);
+    pstore(b.tj[q] + k, tj[q]);
+  }
+  if constexpr (packet_contact<Normal, Dim>::has_history) pstoreu(h.unloading_offset + pair, d0);
+  return true;
+}
+
+}  // namespace detail
+
+/// A host's pair loop in SIMD lanes: for each pair p, the contact between atoms first[p] and
+/// second[p] as make_geometry + contact<Normal, cundall_strack>::evaluate compute it, with the
+/// pair's history in the arrays h at index p, and the results added to the atoms' arrays:
+///   force[first] += F, force[second] −= F, torque[first] += τ_i, torque[second] += τ_j.
+/// Pairs are taken in blocks of 64: their atoms' fields are gathered into lanes (scalar loads;
+/// d = x_i − x_j and Δv = v_i − v_j taken on the way), the geometry and the contact computed in
+/// packets, and the results added to the atoms pair after pair, in the order of the list, so
+/// pairs may share atoms in any order and the sums are those of the scalar loop. Results agree
+/// with the scalar loop to rounding (FMA contraction); pairs out of contact give nothing and
+/// fresh histories. The index type is the host's (int for LAMMPS). The atom arrays may not
+/// overlap the history arrays.
+template <class Normal, int Dim, class Index>
+void batch_evaluate_pairs(
+    const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c, std::size_t n,
+    const Index* first, const Index* second,
+    const batch_atoms<typename Normal::scalar_type, Dim>& atoms, typename Normal::scalar_type dt,
+    const batch_contact_history<typename Normal::scalar_type, Dim>& h) noexcept {
+  static_assert(Dim == 2 || Dim == 3, "contacts are 2D or 3D");
+  using S = typename Normal::scalar_type;
+  using info = detail::packet_info<S>;
+  using block_type = detail::pair_block<S, Dim>;
+  constexpr std::size_t A = static_cast<std::size_t>(block_type::A), D = Dim;
+  static_assert(block_type::size % info::width == 0, "a block holds whole packets");
+  block_type b;
+  // The first atom's force and torque are summed in registers while consecutive pairs share it
+  // (a half neighbour list, LAMMPS's, is grouped by its first atom), in the same order as the
+  // scalar loop's additions to memory: the sums are bit for bit those of the scalar loop.
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
+  std::size_t run = none;
+  S run_force[D] = {}, run_torque[A] = {};
+  const auto run_flush = [&]() noexcept {
+    if (run == none) return;
+    for (std::size_t p = 0; p < D; ++p) atoms.force[D * run + p] = run_force[p];
+    for (std::size_t p = 0; p < A; ++p) atoms.torque[A * run + p] = run_torque[p];
+  };
+  for (std::size_t base = 0; base < n; base += block_type::size) {
+    const std::size_t m = n - base < block_type::size ? n - base : block_type::size;
+    for (std::size_t k = 0; k < m; ++k) {  // gather
+      const std::size_t i = static_cast<std::size_t>(first[base + k]);
+      const std::size_t j = static_cast<std::size_t>(second[base + k]);
+      for (std::size_t q = 0; q < D; ++q) {
+        b.d[q][k] = atoms.position[D * i + q] - atoms.position[D * j + q];
+        b.dv[q][k] = atoms.velocity[D * i + q] - atoms.velocity[D * j + q];
+      }
+      for (std::size_t q = 0; q < A; ++q) {
+        b.wi[q][k] = atoms.angular_velocity[A * i + q];
+        b.wj[q][k] = atoms.angular_velocity[A * j + q];
+      }
+      b.ri[k] = atoms.radius[i];
+      b.rj[k] = atoms.radius[j];
+      b.mi[k] = atoms.mass[i];
+      b.mj[k] = atoms.mass[j];
+    }
+    std::size_t k = 0;
+    if constexpr (info::vectorised) {
+      const detail::packet_contact<Normal, Dim> kernel(c, dt);  // a few broadcasts per block
+      for (; k + info::width <= m; k += info::width)
+        if (!detail::pair_packet(kernel, b, k, h, base + k))
+          for (std::size_t lane = k; lane < k + info::width; ++lane)
+            detail::pair_one(c, b, lane, dt, h, base + lane);
+    }
+    for (; k < m; ++k) detail::pair_one(c, b, k, dt, h, base + k);
+    for (std::size_t q = 0; q < m; ++q) {  // scatter, in the order of the list
+      const std::size_t i = static_cast<std::size_t>(first[base + q]);
+      const std::size_t j = static_cast<std::size_t>(second[base + q]);
+      if (i != run) {  // a new run of pairs of one first atom: its sums go to registers
+        run_flush();
+        run = i;
+        for (std::size_t p = 0; p < D; ++p) run_force[p] = atoms.force[D * i + p];
+        for (std::size_t p = 0; p < A; ++p) run_torque[p] = atoms.torque[A * i + p];
+      }
+      for (std::size_t p = 0; p < D; ++p) run_force[p] += b.force[p][q];
+      for (std::size_t p = 0; p < A; ++p) run_torque[p] += b.ti[p][q];
+      if (j == run) {  // (a pair of an atom with itself: the sums pass through memory)
+        run_flush();
+        run = none;
+      }
+      for (std::size_t p = 0; p < D; ++p) atoms.force[D * j + p] -= b.force[p][q];
+      for (std::size_t p = 0; p < A; ++p) atoms.torque[A * j + p] += b.tj[p][q];
+    }
+  }
+  run_flush();
 }
 
 }  // namespace cohesive

@@ -92,16 +92,18 @@ struct contact_geometry {
   COHESIVE_HD bool in_contact() const noexcept { return overlap > Scalar(0); }
 };
 
-/// The geometry of spheres i and j from Eigen vectors.
+namespace detail {
+
+/// make_geometry from the differences d = x_i − x_j and Δv = v_i − v_j (its first two
+/// operations; what a host or batch.hpp that gathers differences passes): the same result bit
+/// for bit.
 template <class Scalar, int Dim>
-COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> make_geometry(
-    const vector_t<Scalar, Dim>& x_i, const vector_t<Scalar, Dim>& x_j,
-    const vector_t<Scalar, Dim>& v_i, const vector_t<Scalar, Dim>& v_j,
+COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> geometry_from_differences(
+    const vector_t<Scalar, Dim>& d, const vector_t<Scalar, Dim>& dv,
     const angular_t<Scalar, Dim>& w_i, const angular_t<Scalar, Dim>& w_j, Scalar radius_i,
     Scalar radius_j, Scalar mass_i, Scalar mass_j) noexcept {
   using vector = vector_t<Scalar, Dim>;
   contact_geometry<Scalar, Dim> g;
-  const vector d = x_i - x_j;
   const Scalar r = detail::stable_norm(d);  // |d| without overflow of |d|² (math.hpp)
   // One division for all components (for tiny r, where 1/r could overflow, d/r).
   if (r > detail::square_range<Scalar>::tiny()) g.normal = d * (Scalar(1) / r);
@@ -110,7 +112,7 @@ COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> make_geometry(
   g.arm_i = radius_i - g.overlap / Scalar(2);
   g.arm_j = radius_j - g.overlap / Scalar(2);
   const angular_t<Scalar, Dim> w_arm = g.arm_i * w_i + g.arm_j * w_j;
-  const vector vc = v_i - v_j - detail::cross(w_arm, g.normal);
+  const vector vc = dv - detail::cross(w_arm, g.normal);
   const Scalar vn = vc.dot(g.normal);
   g.overlap_rate = -vn;
   g.tangential_velocity = vc - vn * g.normal;
@@ -118,6 +120,20 @@ COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> make_geometry(
   g.effective_radius = detail::harmonic(radius_i, radius_j);
   g.effective_mass = detail::harmonic(mass_i, mass_j);
   return g;
+}
+
+}  // namespace detail
+
+/// The geometry of spheres i and j from Eigen vectors.
+template <class Scalar, int Dim>
+COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> make_geometry(
+    const vector_t<Scalar, Dim>& x_i, const vector_t<Scalar, Dim>& x_j,
+    const vector_t<Scalar, Dim>& v_i, const vector_t<Scalar, Dim>& v_j,
+    const angular_t<Scalar, Dim>& w_i, const angular_t<Scalar, Dim>& w_j, Scalar radius_i,
+    Scalar radius_j, Scalar mass_i, Scalar mass_j) noexcept {
+  using vector = vector_t<Scalar, Dim>;
+  return detail::geometry_from_differences<Scalar, Dim>(vector(x_i - x_j), vector(v_i - v_j), w_i,
+                                                        w_j, radius_i, radius_j, mass_i, mass_j);
 }
 
 /// Sphere i against a flat wall through `wall_point` with unit normal `wall_normal` (pointing to
