@@ -12,6 +12,8 @@
 # Configurations:
 #   default               Release (-O3 -DNDEBUG), no target flags: baseline x86-64 (SSE2)
 #   native                Release + COHESIVE_NATIVE=ON (-march=native)
+#   avx2                  Release + -march=haswell: AVX2 and FMA, no AVX-512 (Eigen packets of
+#                         4 doubles, 8 floats), an "AVX2 machine" on any x86-64 that has them
 #   native-no-math-errno  as native, plus -fno-math-errno (lets std::sqrt vectorise)
 # Library and hand-written kernels run in the same binary, in the same run, interleaved in
 # random order (--benchmark_enable_random_interleaving), so their ratio is measured under the
@@ -31,6 +33,7 @@ for config in $configs; do
   case $config in
     default) extra="" ;;
     native) extra="-DCOHESIVE_NATIVE=ON" ;;
+    avx2) extra="-DCMAKE_CXX_FLAGS=-march=haswell" ;;
     native-no-math-errno) extra="-DCOHESIVE_NATIVE=ON -DCMAKE_CXX_FLAGS=-fno-math-errno" ;;
     *) echo "unknown configuration $config" >&2; exit 2 ;;
   esac

@@ -4,6 +4,7 @@
 #   fuzz_normal_laws   the three scalar laws, float and double, long sequences on one history
 #   fuzz_contact       composed contacts, 2D and 3D, tangential + rolling + twisting parts
 #   fuzz_batch         batch_force against the scalar kernels
+#   fuzz_pairs         batch_evaluate_pairs on arbitrary scenes and pair lists
 #   fuzz_collision     collide and critical_velocity (needs GSL: cohesive::collision)
 #
 # Each is an ordinary executable taking libFuzzer's options, e.g.
@@ -33,8 +34,9 @@ cohesive_add_fuzzer(fuzz_normal_laws)
 if(COHESIVE_WITH_EIGEN)
   cohesive_add_fuzzer(fuzz_contact)
   cohesive_add_fuzzer(fuzz_batch)
+  cohesive_add_fuzzer(fuzz_pairs)
 else()
-  message(STATUS "cohesive: Eigen not found; fuzz_contact and fuzz_batch are skipped")
+  message(STATUS "cohesive: Eigen not found; fuzz_contact, fuzz_batch and fuzz_pairs are skipped")
 endif()
 if(TARGET cohesive::collision)
   cohesive_add_fuzzer(fuzz_collision cohesive::collision)

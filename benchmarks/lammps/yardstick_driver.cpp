@@ -21,12 +21,16 @@
 //   hooke_history/pairs, dmt_history/pairs  the model through batch_evaluate_pairs: geometry
 //                  and contact in SIMD lanes from the pair list and the atom arrays, results
 //                  added to the atoms (what a pair style would call)
+//   dmt_history/pairs_gather, dmt_history/pairs_contact  batch_evaluate_pairs's loop cut short
+//                  (a diagnostic of where its time goes): the gather into lanes alone; the
+//                  gather, geometry and contact without adding the results to the atoms
 //   hooke/plain    the hooke model written out in plain doubles (a diagnostic: the same
 //                  arithmetic without the library, docs/lammps.md)
 //   dmt_history/1div  dmt_history with one_division_geometry instead of make_geometry (a
 //                  diagnostic of geometry.hpp's cost, docs/lammps.md)
 // Usage: yardstick_driver DUMP [steps repeats]; parameters as in yardstick.in (key=value
-// arguments after those override: kn gn E eta nu gam kt xgt mu dt).
+// arguments after those override: kn gn E eta nu gam kt xgt mu dt); only=MODEL runs one model;
+// slip=STEPS prints how the slip state of the contacts evolves over STEPS steps (a diagnostic).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -411,6 +415,102 @@ timing time_pairs(scene& s,
   return {median(cpu) * per, median(wall) * per};
 }
 
+/// Diagnostic only: batch_evaluate_pairs's block loop cut short after its first phases, to split
+/// its cost: `phases` = 1 gathers each block (the atoms' fields by pair index into lanes), 2 also
+/// computes the geometry and the contact in packets (detail::pair_packet), without adding the
+/// results to the atoms. (A copy of the loop in batch.hpp, on its detail:: pieces; the full
+/// function is time_pairs.)
+template <class Normal>
+timing time_pair_phases(scene& s,
+                        const cohesive::contact<Normal, cohesive::cundall_strack<double, 3>>& law,
+                        double dt, int steps, int repeats, int phases, double& checksum) {
+  using block_type = cohesive::detail::pair_block<double, 3>;
+  constexpr std::size_t width = cohesive::detail::packet_info<double>::width;
+  const std::size_t n = s.pairs.size();
+  atoms& a = s.a;
+  std::vector<std::size_t> first(n), second(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    first[c] = s.pairs[c].i;
+    second[c] = s.pairs[c].j;
+  }
+  std::vector<double> spring(3 * n, 0.0), offset(n, 0.0);
+  const cohesive::batch_contact_history<double, 3> h{
+      offset.data(), {spring.data(), spring.data() + n, spring.data() + 2 * n}};
+  block_type b{};
+  std::vector<double> cpu, wall;
+  for (int r = 0; r < repeats; ++r) {
+    const double c0 = thread_seconds(), w0 = wall_seconds();
+    for (int step = 0; step < steps; ++step) {
+      for (std::size_t base = 0; base < n; base += block_type::size) {
+        const std::size_t m = std::min(block_type::size, n - base);
+        for (std::size_t k = 0; k < m; ++k) {
+          const std::size_t i = first[base + k], j = second[base + k];
+          for (std::size_t q = 0; q < 3; ++q) {
+            b.d[q][k] = a.x[3 * i + q] - a.x[3 * j + q];
+            b.dv[q][k] = a.v[3 * i + q] - a.v[3 * j + q];
+            b.wi[q][k] = a.omega[3 * i + q];
+            b.wj[q][k] = a.omega[3 * j + q];
+          }
+          b.ri[k] = a.radius[i];
+          b.rj[k] = a.radius[j];
+          b.mi[k] = a.mass[i];
+          b.mj[k] = a.mass[j];
+        }
+        if (phases >= 2) {
+          if constexpr (cohesive::detail::packet_info<double>::vectorised) {
+            const cohesive::detail::packet_contact<Normal, 3> kernel(law, dt);
+            for (std::size_t k = 0; k + width <= m; k += width)
+              (void)cohesive::detail::pair_packet(kernel, b, k, h, base + k);
+          }
+        }
+        checksum += b.d[0][0] + b.force[0][0];  // keeps every phase's stores alive
+      }
+    }
+    cpu.push_back(thread_seconds() - c0);
+    wall.push_back(wall_seconds() - w0);
+  }
+  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(n));
+  return {median(cpu) * per, median(wall) * per};
+}
+
+/// Diagnostic only: how the contacts' slip state evolves under the scalar loop from fresh
+/// histories. At each of `steps` steps, a contact slips when its tangential force is at the
+/// Coulomb limit, |F_t| ≥ (1 − 10⁻⁹) μ F_n,crit (coulomb.hpp); printed at a few steps: the
+/// fraction slipping and the fraction that changed state since the step before (the slider's
+/// slip test is a branch: the changes are what a branch predictor cannot learn).
+template <class Normal>
+void print_slip(scene& s,
+                const cohesive::contact<Normal, cohesive::cundall_strack<double, 3>>& law,
+                double dt, int steps) {
+  using C = cohesive::contact<Normal, cohesive::cundall_strack<double, 3>>;
+  std::vector<typename C::history_type> history(s.pairs.size());
+  std::vector<char> was(s.pairs.size(), 0);
+  const auto& t = law.tangential().parameters();
+  atoms& a = s.a;
+  for (int step = 1; step <= steps; ++step) {
+    std::size_t slipping = 0, changed = 0;
+    for (std::size_t c = 0; c < s.pairs.size(); ++c) {
+      const std::size_t i = 3 * s.pairs[c].i, j = 3 * s.pairs[c].j;
+      const auto g = cohesive::make_geometry<3>(&a.x[i], &a.x[j], &a.v[i], &a.v[j], &a.omega[i],
+                                                &a.omega[j], a.radius[i / 3], a.radius[j / 3],
+                                                a.mass[i / 3], a.mass[j / 3]);
+      const auto before = history[c].normal();
+      const auto res = law.evaluate(g, dt, history[c]);
+      const double limit = t.friction * cohesive::detail::critical_normal_force(
+                                            t.limit, law.normal().elastic_force(g.overlap, before),
+                                            law.normal().adhesion());
+      const bool slip = (res.force - res.normal_force * g.normal).norm() >= (1 - 1e-9) * limit;
+      slipping += slip;
+      changed += slip != (was[c] != 0);
+      was[c] = slip;
+    }
+    if (step == 1 || step == 10 || step == 20 || step % 200 == 0)
+      std::printf("# slip at step %4d: %.3f of the contacts slipping, %.3f changed state\n", step,
+                  double(slipping) / double(s.pairs.size()),
+                  double(changed) / double(s.pairs.size()));
+  }
+}
+
 /// The largest difference, over all atoms and components, between the forces and torques of
 /// `steps` steps of the scalar pair loop and of batch_evaluate_pairs from fresh histories,
 /// relative to the largest force (torque: the largest torque): a check that the two timed
@@ -473,10 +573,16 @@ int main(int argc, char** argv) {
                                   {"nu", 0.3},   {"gam", 1.0}, {"kt", 2.0 / 7.0 * 1.0e5},
                                   {"xgt", 0.5},  {"mu", 0.5},  {"dt", 1.0e-4}};
   int positional = 0;
+  std::string only;
+  int slip_steps = 0;
   for (int k = 2; k < argc; ++k) {
     const std::string arg = argv[k];
     const std::size_t eq = arg.find('=');
-    if (eq == std::string::npos) {
+    if (arg.rfind("only=", 0) == 0) {
+      only = arg.substr(5);
+    } else if (arg.rfind("slip=", 0) == 0) {
+      slip_steps = std::stoi(arg.substr(5));
+    } else if (eq == std::string::npos) {
       (positional++ == 0 ? steps : repeats) = std::stoi(arg);
     } else {
       if (!p.count(arg.substr(0, eq))) {
@@ -514,42 +620,54 @@ int main(int argc, char** argv) {
     std::printf("# contacts %zu, atoms %zu (+ %zu ghosts), %d steps x %d repeats\n", s.pairs.size(),
                 s.owned, s.a.count() - s.owned, steps, repeats);
     std::printf("# model          cpu_ns_per_contact  wall_ns_per_contact\n");
-    const auto report = [](const char* name, timing t) {
-      std::printf("%-16s %10.2f %10.2f\n", name, t.cpu_ns, t.wall_ns);
+    // `only=NAME` runs that model alone (for a profiler): the others are skipped.
+    const auto report = [&](const char* name, auto&& time_it) {
+      if (!only.empty() && only != name) return;
+      const timing t = time_it();
+      std::printf("%-26s %10.2f %10.2f\n", name, t.cpu_ns, t.wall_ns);
     };
-    report("hooke", time_contact(s, cohesive::contact<cohesive::jkr_hooke<double>,
-                                   cohesive::viscous_coulomb<double, 3>>(hooke, slider_hooke),
-                                   dt, steps, repeats, checksum));
-    report("hooke_history", time_contact(s, cohesive::contact<cohesive::jkr_hooke<double>,
-                                           cohesive::cundall_strack<double, 3>>(hooke, spring_hooke),
-                                           dt, steps, repeats, checksum));
-    report("dmt", time_contact(s, cohesive::contact<cohesive::dmt_hertz<double>,
-                                 cohesive::viscous_coulomb<double, 3>>(dmt, slider_dmt),
-                                 dt, steps, repeats, checksum));
-    report("dmt_history", time_contact(s, cohesive::contact<cohesive::dmt_hertz<double>,
-                                         cohesive::cundall_strack<double, 3>>(dmt, spring_dmt),
-                                         dt, steps, repeats, checksum));
-    report("dmt_batch", time_batch(s, dmt, steps, repeats, checksum));
-    report("dmt_history/soa", time_soa(s, cohesive::contact<cohesive::dmt_hertz<double>,
-                                         cohesive::cundall_strack<double, 3>>(dmt, spring_dmt),
-                                         dt, steps, repeats, false, checksum));
-    report("dmt_history/soa_kernel", time_soa(s, cohesive::contact<cohesive::dmt_hertz<double>,
-                                                cohesive::cundall_strack<double, 3>>(dmt, spring_dmt),
-                                                dt, steps, repeats, true, checksum));
-    const cohesive::contact<cohesive::jkr_hooke<double>, cohesive::cundall_strack<double, 3>>
-        hooke_history(hooke, spring_hooke);
-    const cohesive::contact<cohesive::dmt_hertz<double>, cohesive::cundall_strack<double, 3>>
-        dmt_history(dmt, spring_dmt);
-    report("hooke_history/pairs", time_pairs(s, hooke_history, dt, steps, repeats, checksum));
-    report("dmt_history/pairs", time_pairs(s, dmt_history, dt, steps, repeats, checksum));
-    report("hooke/plain", time_plain_hooke(s, p["kn"], p["gn"], hooke_rate, p["mu"], steps,
-                                           repeats, checksum));
-    report("dmt_history/1div", time_contact(s, cohesive::contact<cohesive::dmt_hertz<double>,
-                                              cohesive::cundall_strack<double, 3>>(dmt, spring_dmt),
-                                              dt, steps, repeats, checksum,
-                                              geometry_kind::one_division));
-    std::printf("# pairs vs scalar loop, 10 steps, max |difference|/max |value|: hooke_history %.1e, dmt_history %.1e\n",
-                pairs_difference(s, hooke_history, dt, 10), pairs_difference(s, dmt_history, dt, 10));
+    using cohesive::contact;
+    using cohesive::cundall_strack;
+    using cohesive::viscous_coulomb;
+    const contact<cohesive::jkr_hooke<double>, viscous_coulomb<double, 3>> hooke_plain_slider(
+        hooke, slider_hooke);
+    const contact<cohesive::jkr_hooke<double>, cundall_strack<double, 3>> hooke_history(
+        hooke, spring_hooke);
+    const contact<cohesive::dmt_hertz<double>, viscous_coulomb<double, 3>> dmt_plain_slider(
+        dmt, slider_dmt);
+    const contact<cohesive::dmt_hertz<double>, cundall_strack<double, 3>> dmt_history(dmt,
+                                                                                    spring_dmt);
+    const int n = steps, r = repeats;
+    double& sum = checksum;
+    report("hooke", [&] { return time_contact(s, hooke_plain_slider, dt, n, r, sum); });
+    report("hooke_history", [&] { return time_contact(s, hooke_history, dt, n, r, sum); });
+    report("dmt", [&] { return time_contact(s, dmt_plain_slider, dt, n, r, sum); });
+    report("dmt_history", [&] { return time_contact(s, dmt_history, dt, n, r, sum); });
+    report("dmt_batch", [&] { return time_batch(s, dmt, n, r, sum); });
+    report("dmt_history/soa", [&] { return time_soa(s, dmt_history, dt, n, r, false, sum); });
+    report("dmt_history/soa_kernel", [&] { return time_soa(s, dmt_history, dt, n, r, true, sum); });
+    report("hooke_history/pairs", [&] { return time_pairs(s, hooke_history, dt, n, r, sum); });
+    report("dmt_history/pairs", [&] { return time_pairs(s, dmt_history, dt, n, r, sum); });
+    report("dmt_history/pairs_gather",
+           [&] { return time_pair_phases(s, dmt_history, dt, n, r, 1, sum); });
+    report("dmt_history/pairs_contact",
+           [&] { return time_pair_phases(s, dmt_history, dt, n, r, 2, sum); });
+    report("hooke/plain",
+           [&] { return time_plain_hooke(s, p["kn"], p["gn"], hooke_rate, p["mu"], n, r, sum); });
+    report("dmt_history/1div", [&] {
+      return time_contact(s, dmt_history, dt, n, r, sum, geometry_kind::one_division);
+    });
+    if (slip_steps > 0) {
+      std::printf("# hooke_history\n");
+      print_slip(s, hooke_history, dt, slip_steps);
+      std::printf("# dmt_history\n");
+      print_slip(s, dmt_history, dt, slip_steps);
+    }
+    if (only.empty())
+      std::printf("# pairs vs scalar loop, 10 steps, max |difference|/max |value|: "
+                  "hooke_history %.1e, dmt_history %.1e\n",
+                  pairs_difference(s, hooke_history, dt, 10),
+                  pairs_difference(s, dmt_history, dt, 10));
     std::printf("# checksum %.6e\n", checksum);
   } catch (const std::exception& e) {
     std::cerr << "yardstick_driver: " << e.what() << "\n";

@@ -1,5 +1,6 @@
 // cohesive/batch.hpp: structure-of-arrays evaluation over n contacts, of the normal laws alone
-// and of whole contacts (normal law + Cundall–Strack friction, 2D and 3D).
+// and of whole contacts (normal law + Cundall–Strack friction, 2D and 3D), and a host's whole
+// pair loop (`batch_evaluate_pairs`: atoms' arrays and a pair list in, forces added to the atoms).
 //
 // The same physics as each law's `force` and as `contact::evaluate`, vectorised whatever the
 // user's flags. A plain loop over std::sqrt is not vectorised by GCC or Clang without
@@ -28,6 +29,13 @@
 // law, ξ per component), and out the force on i, the torques on i and j and N
 // (`batch_contact_result`), as contact::evaluate computes them (contact.hpp, steps 1–2;
 // tangential.hpp, steps 1–4).
+//
+// A host's pair loop (`batch_evaluate_pairs`, for the same contacts): the pair list as two index
+// arrays, the atoms' arrays as the host stores them (`batch_atoms`: position, velocity, angular
+// velocity, radius, mass in; force and torque added to), the histories as arrays by pair. The
+// geometry (geometry.hpp's make_geometry) is computed in the lanes too; the results are added
+// to the atoms pair after pair, in the order of the list (docs/embedding.md, "Many contacts at
+// once").
 //
 // Results agree with the scalar kernels to rounding (the compiler may contract the scalar code
 // into FMAs differently); δ ≤ 0 or NaN gives zeros and fresh histories.
