@@ -733,13 +733,14 @@ COHESIVE_INLINE bool pair_packet(const packet_contact<Normal, Dim>& kernel,
 /// second[p] as make_geometry + contact<Normal, cundall_strack>::evaluate compute it, with the
 /// pair's history in the arrays h at index p, and the results added to the atoms' arrays:
 ///   force[first] += F, force[second] −= F, torque[first] += τ_i, torque[second] += τ_j.
-/// Pairs are taken in blocks of 64: their atoms' fields are gathered into lanes (scalar loads;
+/// Pairs are taken in blocks of 64: their atoms' fields are gathered into lanes (loads by index;
 /// d = x_i − x_j and Δv = v_i − v_j taken on the way), the geometry and the contact computed in
 /// packets, and the results added to the atoms pair after pair, in the order of the list, so
-/// pairs may share atoms in any order and the sums are those of the scalar loop. Results agree
-/// with the scalar loop to rounding (FMA contraction); pairs out of contact give nothing and
-/// fresh histories. The index type is the host's (int for LAMMPS). The atom arrays may not
-/// overlap the history arrays.
+/// pairs may share atoms in any order and each atom's sum adds the same per-pair values in the
+/// same order as the scalar loop. Those values agree with the scalar loop's to rounding (FMA
+/// contraction); pairs out of contact give nothing and fresh histories. The index type is the
+/// host's (int for LAMMPS). No array may overlap another, except that the atom arrays are read
+/// and added to in place.
 template <class Normal, int Dim, class Index>
 void batch_evaluate_pairs(
     const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c, std::size_t n,
@@ -755,7 +756,7 @@ void batch_evaluate_pairs(
   block_type b;
   // The first atom's force and torque are summed in registers while consecutive pairs share it
   // (a half neighbour list, LAMMPS's, is grouped by its first atom), in the same order as the
-  // scalar loop's additions to memory: the sums are bit for bit those of the scalar loop.
+  // scalar loop's additions to memory.
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   std::size_t run = none;
   S run_force[D] = {}, run_torque[A] = {};

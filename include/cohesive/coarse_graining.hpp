@@ -52,6 +52,9 @@ class coarse_grained_stress {
   /// [cross_origin, cross_origin + cross_size) across the other axes.
   static grid slabs(int axis, Scalar lower, Scalar height, int n, const vector& cross_origin,
                     const vector& cross_size) {
+    if (!(axis >= 0 && axis < Dim))
+      throw invalid_parameter(detail::require(false, "coarse_grained_stress", "axis", axis,
+                                              "must be 0, 1 (or 2 in 3D)"));
     grid g{cross_origin, cross_size, index{}};
     for (int k = 0; k < Dim; ++k) g.counts[static_cast<std::size_t>(k)] = 1;
     g.origin[axis] = lower;

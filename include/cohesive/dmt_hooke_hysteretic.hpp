@@ -118,23 +118,22 @@ class dmt_hooke_hysteretic {
   /// Normal force, updating the branch history; δ ≤ 0 (or NaN) returns 0 and resets `h`.
   COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
                            history_type& h) const noexcept {
-    if (!(overlap > Scalar(0))) {
-      h = history_type{};
-      return Scalar(0);
-    }
-    return update(overlap, h) + effective_mass * p_.damping * overlap_rate;
+    // Branch-free (selects, detail::select): the line is computed for every δ and discarded
+    // out of contact, so that a loop over contacts has no data-dependent jump and vectorises.
+    const bool contact = overlap > Scalar(0);
+    const Scalar n = update(overlap, h) + effective_mass * p_.damping * overlap_rate;
+    h.unloading_offset = detail::select(contact, h.unloading_offset, Scalar(0));
+    return detail::select(contact, n, Scalar(0));
   }
 
   /// The same force split into elastic and viscous parts, updating `h` likewise.
   COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
                                                      Scalar effective_mass,
                                                      history_type& h) const noexcept {
-    if (!(overlap > Scalar(0))) {
-      h = history_type{};
-      return {Scalar(0), Scalar(0), Scalar(0)};
-    }
-    const Scalar el = update(overlap, h);
-    const Scalar damp = effective_mass * p_.damping * overlap_rate;
+    const bool contact = overlap > Scalar(0);  // branch-free, as force()
+    const Scalar el = detail::select(contact, update(overlap, h), Scalar(0));
+    const Scalar damp = detail::select(contact, effective_mass * p_.damping * overlap_rate, Scalar(0));
+    h.unloading_offset = detail::select(contact, h.unloading_offset, Scalar(0));
     return {el + damp, el, damp};
   }
 
@@ -294,15 +293,20 @@ class dmt_hooke_hysteretic {
   // so N_el is clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ) exactly, always inside the band, and
   // δ_0 never moves on the unloading line. (Choosing on δ_0 instead, δ_0 ← clamp(δ_0, (1 −
   // k_n/k'_n) δ, …), is the same in exact arithmetic but at a rounding tie moves δ_0 on the
-  // unloading line or puts N_el an ulp outside the band: fuzz_normal_laws found both.) Selects:
-  // Clang compiles them without a jump, GCC 12 with one. Requires δ > 0; a NaN δ_0 stays NaN and
-  // gives a NaN force.
+  // unloading line or puts N_el an ulp outside the band: fuzz_normal_laws found both.) The two
+  // selects are detail::select (math.hpp): GCC 12 compiles a ternary here to a jump, which the
+  // data-dependent line choice mispredicts. Requires δ > 0; a NaN δ_0 stays NaN and gives a NaN
+  // force.
   struct line_choice {
     bool loading, adhesive;
   };
   COHESIVE_HD line_choice choose_line(Scalar loading, Scalar unloading) const noexcept {
+    // Both comparisons evaluated, combined with & rather than && (no short-circuit branch: the
+    // choice depends on the data, and a branch on it is mispredicted; with selects, update()
+    // compiles branch-free).
     const bool on_loading = unloading >= loading;
-    return {on_loading, !on_loading && unloading <= loading - p_.adhesion};
+    const bool below_adhesive = unloading <= loading - p_.adhesion;
+    return {on_loading, static_cast<bool>(!on_loading & below_adhesive)};
   }
   COHESIVE_HD Scalar update(Scalar overlap, history_type& h) const noexcept {
     const Scalar loading = p_.loading_stiffness * overlap;     // k_n δ
@@ -310,8 +314,11 @@ class dmt_hooke_hysteretic {
     const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
     const Scalar on_line = offset_slope_ * overlap;            // δ_0 of the line through k_n δ
     const line_choice c = choose_line(loading, unloading);
-    const Scalar adhesive_offset = c.adhesive ? on_line + offset_shift_ : h.unloading_offset;
-    h.unloading_offset = c.loading ? on_line : adhesive_offset;
+    // Two selects (c.adhesive implies !c.loading, so the inner one may test the comparison
+    // alone): δ_0 moves onto the loading or the adhesive line, or stays.
+    const Scalar shifted = on_line + offset_shift_;
+    const Scalar adhesive_offset = detail::select(c.adhesive, shifted, h.unloading_offset);
+    h.unloading_offset = detail::select(c.loading, on_line, adhesive_offset);
     return detail::clamp(unloading, adhesive, loading);
   }
 

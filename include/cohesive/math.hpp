@@ -6,7 +6,10 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "config.hpp"
 
@@ -27,6 +30,34 @@ COHESIVE_HD constexpr Scalar max(Scalar a, Scalar b) noexcept { return a < b ? b
 
 template <class Scalar>
 COHESIVE_HD constexpr Scalar min(Scalar a, Scalar b) noexcept { return b < a ? b : a; }
+
+/// c ? a : b without a jump. GCC 12 compiles a ternary on doubles that the vectoriser does not
+/// take to a conditional jump, which a choice that depends on the data mispredicts (the
+/// hysteretic law's line: 2.7–8 times slower than a branch-free loop in bench_matrix beyond L1).
+/// On the host, float and double select their bit patterns through an integer mask (exact for
+/// every value, NaN, ±inf and −0 included); on a device, and for other types, the ternary
+/// (nvcc emits a select).
+template <class Scalar>
+COHESIVE_HD inline Scalar select(bool c, Scalar a, Scalar b) noexcept {
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
+  return c ? a : b;
+#else
+  if constexpr (std::is_same<Scalar, double>::value || std::is_same<Scalar, float>::value) {
+    using bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+    static_assert(sizeof(bits) == sizeof(Scalar), "IEEE binary32 or binary64");
+    bits x, y;
+    std::memcpy(&x, &a, sizeof x);
+    std::memcpy(&y, &b, sizeof y);
+    const bits mask = static_cast<bits>(bits(0) - static_cast<bits>(c));
+    const bits r = static_cast<bits>((x & mask) | (y & static_cast<bits>(~mask)));
+    Scalar out;
+    std::memcpy(&out, &r, sizeof out);
+    return out;
+  } else {
+    return c ? a : b;
+  }
+#endif
+}
 
 /// x limited to [lo, hi]; the caller guarantees lo <= hi.
 template <class Scalar>

@@ -139,10 +139,11 @@ struct lattice {
   double horizontal_force = 1;
 
   vec3 centre(int i, int j, int k) const {
+    const auto a = static_cast<Eigen::Index>(static_cast<unsigned>(axis) % 3u);  // (0, 1, 2)
     vec3 x;
-    x[axis] = (k + 0.5) * d;
-    x[(axis + 1) % 3] = (i + 0.5) * d;
-    x[(axis + 2) % 3] = (j + 0.5) * d;
+    x[a] = (k + 0.5) * d;
+    x[(a + 1) % 3] = (i + 0.5) * d;
+    x[(a + 2) % 3] = (j + 0.5) * d;
     return x;
   }
   vec3 unit(int direction) const {
@@ -952,4 +953,17 @@ TEST_CASE("coarse_grained_stress<float>: the lattice stress in single precision"
     COHESIVE_CHECK_NEAR(r.mean_velocity[0], 0.5, 4 * oracle::eps<float>());
     COHESIVE_CHECK_NEAR(r.kinetic_stress(0, 0), 0.0, 16 * oracle::eps<float>());
   }
+}
+
+TEST_CASE("coarse_grained_stress::slabs: the axis is validated and named", "[coarse_graining]") {
+  using cg3 = cohesive::coarse_grained_stress<double, 3>;
+  using cg2 = cohesive::coarse_grained_stress<double, 2>;
+  for (int axis : {-1, 3}) {
+    INFO("axis " << axis);
+    CHECK_THROWS_WITH(cg3::slabs(axis, 0.0, 1.0, 2, cg3::vector::Zero(), cg3::vector::Ones()),
+                      Catch::Contains("axis"));
+  }
+  CHECK_THROWS_AS(cg2::slabs(2, 0.0, 1.0, 2, cg2::vector::Zero(), cg2::vector::Ones()),
+                  cohesive::invalid_parameter);
+  CHECK_NOTHROW(cg2::slabs(1, 0.0, 1.0, 2, cg2::vector::Zero(), cg2::vector::Ones()));
 }

@@ -248,3 +248,20 @@ TEMPLATE_TEST_CASE("robustness: the non-cohesive limit is continuous", "[robustn
     }
   }
 }
+
+TEMPLATE_TEST_CASE("detail::select is c ? a : b bit for bit, for every value", "[robustness]",
+                   float, double, long double) {
+  // The hysteretic law's branch-free selects (math.hpp): exact on NaN (payload kept), ±inf, ±0,
+  // subnormals and the extremes, for both choices.
+  using S = TestType;
+  using lim = std::numeric_limits<S>;
+  const std::vector<S> values{S(0), -S(0), S(1), -S(2.5), lim::denorm_min(), -lim::min(),
+                              lim::max(), lim::lowest(), lim::infinity(), -lim::infinity(),
+                              lim::quiet_NaN(), -lim::quiet_NaN()};
+  for (const S a : values)
+    for (const S b : values)
+      for (const bool c : {true, false}) {
+        const S got = cohesive::detail::select(c, a, b), want = c ? a : b;
+        CHECK(std::memcmp(&got, &want, sizeof(S) == 16 ? 10 : sizeof(S)) == 0);  // (x87: 10 bytes)
+      }
+}
