@@ -956,8 +956,6 @@ TEST_CASE("coarse_grained_stress<float>: the lattice stress in single precision"
 }
 
 TEST_CASE("coarse_grained_stress::slabs: the axis is validated and named", "[coarse_graining]") {
-  using cg3 = cohesive::coarse_grained_stress<double, 3>;
-  using cg2 = cohesive::coarse_grained_stress<double, 2>;
   for (int axis : {-1, 3}) {
     INFO("axis " << axis);
     CHECK_THROWS_WITH(cg3::slabs(axis, 0.0, 1.0, 2, cg3::vector::Zero(), cg3::vector::Ones()),
