@@ -13,7 +13,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <memory>
 #include <string>
 #include <type_traits>
 
@@ -23,15 +22,11 @@
 
 namespace {
 
+using fuzz::block;
 using fuzz::byte_source;
 using fuzz::ld;
 using fuzz::L;
 using fuzz::to;
-
-template <class T>
-std::unique_ptr<T[]> block(std::size_t n) {
-  return std::unique_ptr<T[]>(new T[n]);  // exactly n: ASan reports any overrun
-}
 
 /// Batch and scalar agree: equal, both NaN, or within the rounding of the terms (the compiler
 /// may contract differently); for finite inputs whose terms are representable.

@@ -19,7 +19,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -30,15 +29,11 @@
 
 namespace {
 
+using fuzz::block;
 using fuzz::byte_source;
 using fuzz::ld;
 using fuzz::L;
 using fuzz::to;
-
-template <class T>
-std::unique_ptr<T[]> block(std::size_t n) {
-  return std::unique_ptr<T[]>(new T[n == 0 ? 1 : n]());  // n (1 for n = 0): ASan reports overruns
-}
 
 template <class T>
 bool finite(T x) {

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "robustness_checks.hpp"
@@ -130,6 +131,13 @@ T anything(byte_source& in, ld scale) noexcept {
     case 5: return to<T>(sign * in.log_uniform(min_exp10<T>() - 8, max_exp10<T>()));
     default: return to<T>(sign * scale * in.log_uniform(-12, 6));
   }
+}
+
+/// A heap array of exactly n value-initialised elements (AddressSanitizer reports any access
+/// past it; n = 0 is an empty block that must not be touched).
+template <class T>
+std::unique_ptr<T[]> block(std::size_t n) {
+  return std::unique_ptr<T[]>(new T[n]());
 }
 
 /// Prints the failure and traps (libFuzzer records the input as a crash).

@@ -166,6 +166,22 @@ struct timing {
   double cpu_ns, wall_ns;  // per contact per step, medians over the repeats
 };
 
+/// `repeats` timings of `steps` calls of step(k), k = 0 … steps − 1, with done() after each
+/// timing: the medians, per contact per step, of the thread's CPU time and of the wall time.
+template <class Step, class Done>
+timing time_steps(int steps, int repeats, std::size_t contacts, Step&& step, Done&& done) {
+  std::vector<double> cpu, wall;
+  for (int r = 0; r < repeats; ++r) {
+    const double c0 = thread_seconds(), w0 = wall_seconds();
+    for (int k = 0; k < steps; ++k) step(k);
+    cpu.push_back(thread_seconds() - c0);
+    wall.push_back(wall_seconds() - w0);
+    done();
+  }
+  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(contacts));
+  return {median(cpu) * per, median(wall) * per};
+}
+
 /// Diagnostic only (docs/lammps.md): make_geometry's result with one division for n, R_eff and
 /// m_eff each (LAMMPS's R_i R_j/(R_i + R_j) and 1/r) instead of geometry.hpp's wall-exact
 /// 1/(1/a + 1/b) (three divisions each) and d/r (three divisions). Spheres only (no wall).
@@ -203,37 +219,31 @@ timing time_contact(scene& s, const Contact& law, double dt, int steps, int repe
                     double& checksum, geometry_kind kind = geometry_kind::library) {
   std::vector<typename Contact::history_type> history(s.pairs.size());
   atoms& a = s.a;
-  std::vector<double> cpu, wall;
-  for (int r = 0; r < repeats; ++r) {
-    const double c0 = thread_seconds(), w0 = wall_seconds();
-    for (int step = 0; step < steps; ++step) {
-      std::fill(a.force.begin(), a.force.end(), 0.0);
-      std::fill(a.torque.begin(), a.torque.end(), 0.0);
-      for (std::size_t c = 0; c < s.pairs.size(); ++c) {
-        const std::size_t i = 3 * s.pairs[c].i, j = 3 * s.pairs[c].j;
-        const auto g =
-            kind == geometry_kind::library
-                ? cohesive::make_geometry<3>(&a.x[i], &a.x[j], &a.v[i], &a.v[j], &a.omega[i],
-                                             &a.omega[j], a.radius[i / 3], a.radius[j / 3],
-                                             a.mass[i / 3], a.mass[j / 3])
-                : one_division_geometry(&a.x[i], &a.x[j], &a.v[i], &a.v[j], &a.omega[i],
-                                        &a.omega[j], a.radius[i / 3], a.radius[j / 3],
-                                        a.mass[i / 3], a.mass[j / 3]);
-        const auto res = law.evaluate(g, dt, history[c]);
-        for (std::size_t k = 0; k < 3; ++k) {
-          a.force[i + k] += res.force[static_cast<Eigen::Index>(k)];
-          a.force[j + k] -= res.force[static_cast<Eigen::Index>(k)];
-          a.torque[i + k] += res.torque_i[static_cast<Eigen::Index>(k)];
-          a.torque[j + k] += res.torque_j[static_cast<Eigen::Index>(k)];
+  return time_steps(
+      steps, repeats, s.pairs.size(),
+      [&](int) {
+        std::fill(a.force.begin(), a.force.end(), 0.0);
+        std::fill(a.torque.begin(), a.torque.end(), 0.0);
+        for (std::size_t c = 0; c < s.pairs.size(); ++c) {
+          const std::size_t i = 3 * s.pairs[c].i, j = 3 * s.pairs[c].j;
+          const auto g =
+              kind == geometry_kind::library
+                  ? cohesive::make_geometry<3>(&a.x[i], &a.x[j], &a.v[i], &a.v[j], &a.omega[i],
+                                               &a.omega[j], a.radius[i / 3], a.radius[j / 3],
+                                               a.mass[i / 3], a.mass[j / 3])
+                  : one_division_geometry(&a.x[i], &a.x[j], &a.v[i], &a.v[j], &a.omega[i],
+                                          &a.omega[j], a.radius[i / 3], a.radius[j / 3],
+                                          a.mass[i / 3], a.mass[j / 3]);
+          const auto res = law.evaluate(g, dt, history[c]);
+          for (std::size_t k = 0; k < 3; ++k) {
+            a.force[i + k] += res.force[static_cast<Eigen::Index>(k)];
+            a.force[j + k] -= res.force[static_cast<Eigen::Index>(k)];
+            a.torque[i + k] += res.torque_i[static_cast<Eigen::Index>(k)];
+            a.torque[j + k] += res.torque_j[static_cast<Eigen::Index>(k)];
+          }
         }
-      }
-    }
-    cpu.push_back(thread_seconds() - c0);
-    wall.push_back(wall_seconds() - w0);
-    checksum += a.force[0] + a.torque[1];
-  }
-  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(s.pairs.size()));
-  return {median(cpu) * per, median(wall) * per};
+      },
+      [&] { checksum += a.force[0] + a.torque[1]; });
 }
 
 /// Diagnostic only: the hooke model (linear spring-dashpot, viscous Coulomb slider) written out
@@ -242,64 +252,58 @@ timing time_contact(scene& s, const Contact& law, double dt, int steps, int repe
 timing time_plain_hooke(scene& s, double kn, double gn, double gt, double mu, int steps,
                         int repeats, double& checksum) {
   atoms& a = s.a;
-  std::vector<double> cpu, wall;
-  for (int r = 0; r < repeats; ++r) {
-    const double c0 = thread_seconds(), w0 = wall_seconds();
-    for (int step = 0; step < steps; ++step) {
-      std::fill(a.force.begin(), a.force.end(), 0.0);
-      std::fill(a.torque.begin(), a.torque.end(), 0.0);
-      for (const contact_pair& p : s.pairs) {
-        const double* xi = &a.x[3 * p.i];
-        const double* xj = &a.x[3 * p.j];
-        const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-        const double rr = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double ri = a.radius[p.i], rj = a.radius[p.j];
-        const double inv = 1.0 / rr;
-        const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-        const double delta = ri + rj - rr;
-        const double* vi = &a.v[3 * p.i];
-        const double* vj = &a.v[3 * p.j];
-        const double* wi = &a.omega[3 * p.i];
-        const double* wj = &a.omega[3 * p.j];
-        const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
-        const double wx = ai * wi[0] + aj * wj[0], wy = ai * wi[1] + aj * wj[1],
-                     wz = ai * wi[2] + aj * wj[2];
-        const double cx = vi[0] - vj[0] - (wy * nz - wz * ny);
-        const double cy = vi[1] - vj[1] - (wz * nx - wx * nz);
-        const double cz = vi[2] - vj[2] - (wx * ny - wy * nx);
-        const double vn = cx * nx + cy * ny + cz * nz;
-        const double tx = cx - vn * nx, ty = cy - vn * ny, tz = cz - vn * nz;
-        const double mi = a.mass[p.i], mj = a.mass[p.j];
-        const double meff = mi * mj / (mi + mj);
-        const double elastic = kn * delta;
-        const double fn = elastic - meff * gn * vn;
-        double fx = -meff * gt * tx, fy = -meff * gt * ty, fz = -meff * gt * tz;
-        const double fmax = mu * std::fabs(elastic);
-        const double f2 = fx * fx + fy * fy + fz * fz;
-        if (f2 > fmax * fmax) {
-          const double scale = fmax / std::sqrt(f2);
-          fx *= scale; fy *= scale; fz *= scale;
+  return time_steps(
+      steps, repeats, s.pairs.size(),
+      [&](int) {
+        std::fill(a.force.begin(), a.force.end(), 0.0);
+        std::fill(a.torque.begin(), a.torque.end(), 0.0);
+        for (const contact_pair& p : s.pairs) {
+          const double* xi = &a.x[3 * p.i];
+          const double* xj = &a.x[3 * p.j];
+          const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+          const double rr = std::sqrt(dx * dx + dy * dy + dz * dz);
+          const double ri = a.radius[p.i], rj = a.radius[p.j];
+          const double inv = 1.0 / rr;
+          const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+          const double delta = ri + rj - rr;
+          const double* vi = &a.v[3 * p.i];
+          const double* vj = &a.v[3 * p.j];
+          const double* wi = &a.omega[3 * p.i];
+          const double* wj = &a.omega[3 * p.j];
+          const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
+          const double wx = ai * wi[0] + aj * wj[0], wy = ai * wi[1] + aj * wj[1],
+                       wz = ai * wi[2] + aj * wj[2];
+          const double cx = vi[0] - vj[0] - (wy * nz - wz * ny);
+          const double cy = vi[1] - vj[1] - (wz * nx - wx * nz);
+          const double cz = vi[2] - vj[2] - (wx * ny - wy * nx);
+          const double vn = cx * nx + cy * ny + cz * nz;
+          const double tx = cx - vn * nx, ty = cy - vn * ny, tz = cz - vn * nz;
+          const double mi = a.mass[p.i], mj = a.mass[p.j];
+          const double meff = mi * mj / (mi + mj);
+          const double elastic = kn * delta;
+          const double fn = elastic - meff * gn * vn;
+          double fx = -meff * gt * tx, fy = -meff * gt * ty, fz = -meff * gt * tz;
+          const double fmax = mu * std::fabs(elastic);
+          const double f2 = fx * fx + fy * fy + fz * fz;
+          if (f2 > fmax * fmax) {
+            const double scale = fmax / std::sqrt(f2);
+            fx *= scale; fy *= scale; fz *= scale;
+          }
+          fx += fn * nx; fy += fn * ny; fz += fn * nz;
+          const double tqx = ny * (fz - fn * nz) - nz * (fy - fn * ny);
+          const double tqy = nz * (fx - fn * nx) - nx * (fz - fn * nz);
+          const double tqz = nx * (fy - fn * ny) - ny * (fx - fn * nx);
+          double* fi = &a.force[3 * p.i];
+          double* fj = &a.force[3 * p.j];
+          double* ti = &a.torque[3 * p.i];
+          double* tj = &a.torque[3 * p.j];
+          fi[0] += fx; fi[1] += fy; fi[2] += fz;
+          fj[0] -= fx; fj[1] -= fy; fj[2] -= fz;
+          ti[0] -= ai * tqx; ti[1] -= ai * tqy; ti[2] -= ai * tqz;
+          tj[0] -= aj * tqx; tj[1] -= aj * tqy; tj[2] -= aj * tqz;
         }
-        fx += fn * nx; fy += fn * ny; fz += fn * nz;
-        const double tqx = ny * (fz - fn * nz) - nz * (fy - fn * ny);
-        const double tqy = nz * (fx - fn * nx) - nx * (fz - fn * nz);
-        const double tqz = nx * (fy - fn * ny) - ny * (fx - fn * nx);
-        double* fi = &a.force[3 * p.i];
-        double* fj = &a.force[3 * p.j];
-        double* ti = &a.torque[3 * p.i];
-        double* tj = &a.torque[3 * p.j];
-        fi[0] += fx; fi[1] += fy; fi[2] += fz;
-        fj[0] -= fx; fj[1] -= fy; fj[2] -= fz;
-        ti[0] -= ai * tqx; ti[1] -= ai * tqy; ti[2] -= ai * tqz;
-        tj[0] -= aj * tqx; tj[1] -= aj * tqy; tj[2] -= aj * tqz;
-      }
-    }
-    cpu.push_back(thread_seconds() - c0);
-    wall.push_back(wall_seconds() - w0);
-    checksum += a.force[0] + a.torque[1];
-  }
-  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(s.pairs.size()));
-  return {median(cpu) * per, median(wall) * per};
+      },
+      [&] { checksum += a.force[0] + a.torque[1]; });
 }
 
 /// dmt_history in structure-of-arrays form (batch.hpp's batch_evaluate): per step make_geometry
@@ -362,26 +366,19 @@ timing time_soa(scene& s,
     }
   };
   if (kernel_only) gather();
-  std::vector<double> cpu, wall;
-  for (int r = 0; r < repeats; ++r) {
-    const double c0 = thread_seconds(), w0 = wall_seconds();
-    for (int step = 0; step < steps; ++step) {
-      if (!kernel_only) gather();
-      cohesive::batch_evaluate(law, n, g, dt, h, res);
-      if (!kernel_only) scatter();
-    }
-    cpu.push_back(thread_seconds() - c0);
-    wall.push_back(wall_seconds() - w0);
-    checksum += out[0] + (kernel_only ? 0.0 : a.force[0]);
-  }
-  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(n));
-  return {median(cpu) * per, median(wall) * per};
+  return time_steps(
+      steps, repeats, n,
+      [&](int) {
+        if (!kernel_only) gather();
+        cohesive::batch_evaluate(law, n, g, dt, h, res);
+        if (!kernel_only) scatter();
+      },
+      [&] { checksum += out[0] + (kernel_only ? 0.0 : a.force[0]); });
 }
 
 /// A whole model through batch.hpp's batch_evaluate_pairs: the pair list as two index arrays
 /// (LAMMPS's i and j), the atoms' own arrays, the histories as arrays by pair: geometry and
-/// contact in SIMD lanes, forces and torques added to the atoms. `check` compares one step with
-/// the scalar loop (time_contact's) and returns the largest |difference| / |force| scale.
+/// contact in SIMD lanes, forces and torques added to the atoms.
 template <class Normal>
 timing time_pairs(scene& s,
                   const cohesive::contact<Normal, cohesive::cundall_strack<double, 3>>& law,
@@ -399,20 +396,14 @@ timing time_pairs(scene& s,
   const cohesive::batch_atoms<double, 3> view{a.x.data(),      a.v.data(),     a.omega.data(),
                                               a.radius.data(), a.mass.data(),  a.force.data(),
                                               a.torque.data()};
-  std::vector<double> cpu, wall;
-  for (int r = 0; r < repeats; ++r) {
-    const double c0 = thread_seconds(), w0 = wall_seconds();
-    for (int step = 0; step < steps; ++step) {
-      std::fill(a.force.begin(), a.force.end(), 0.0);
-      std::fill(a.torque.begin(), a.torque.end(), 0.0);
-      cohesive::batch_evaluate_pairs(law, n, first.data(), second.data(), view, dt, h);
-    }
-    cpu.push_back(thread_seconds() - c0);
-    wall.push_back(wall_seconds() - w0);
-    checksum += a.force[0] + a.torque[1];
-  }
-  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(n));
-  return {median(cpu) * per, median(wall) * per};
+  return time_steps(
+      steps, repeats, n,
+      [&](int) {
+        std::fill(a.force.begin(), a.force.end(), 0.0);
+        std::fill(a.torque.begin(), a.torque.end(), 0.0);
+        cohesive::batch_evaluate_pairs(law, n, first.data(), second.data(), view, dt, h);
+      },
+      [&] { checksum += a.force[0] + a.torque[1]; });
 }
 
 /// Diagnostic only: batch_evaluate_pairs's block loop cut short after its first phases, to split
@@ -437,40 +428,35 @@ timing time_pair_phases(scene& s,
   const cohesive::batch_contact_history<double, 3> h{
       offset.data(), {spring.data(), spring.data() + n, spring.data() + 2 * n}};
   block_type b{};
-  std::vector<double> cpu, wall;
-  for (int r = 0; r < repeats; ++r) {
-    const double c0 = thread_seconds(), w0 = wall_seconds();
-    for (int step = 0; step < steps; ++step) {
-      for (std::size_t base = 0; base < n; base += block_type::size) {
-        const std::size_t m = std::min(block_type::size, n - base);
-        for (std::size_t k = 0; k < m; ++k) {
-          const std::size_t i = first[base + k], j = second[base + k];
-          for (std::size_t q = 0; q < 3; ++q) {
-            b.d[q][k] = a.x[3 * i + q] - a.x[3 * j + q];
-            b.dv[q][k] = a.v[3 * i + q] - a.v[3 * j + q];
-            b.wi[q][k] = a.omega[3 * i + q];
-            b.wj[q][k] = a.omega[3 * j + q];
+  return time_steps(
+      steps, repeats, n,
+      [&](int) {
+        for (std::size_t base = 0; base < n; base += block_type::size) {
+          const std::size_t m = std::min(block_type::size, n - base);
+          for (std::size_t k = 0; k < m; ++k) {
+            const std::size_t i = first[base + k], j = second[base + k];
+            for (std::size_t q = 0; q < 3; ++q) {
+              b.d[q][k] = a.x[3 * i + q] - a.x[3 * j + q];
+              b.dv[q][k] = a.v[3 * i + q] - a.v[3 * j + q];
+              b.wi[q][k] = a.omega[3 * i + q];
+              b.wj[q][k] = a.omega[3 * j + q];
+            }
+            b.ri[k] = a.radius[i];
+            b.rj[k] = a.radius[j];
+            b.mi[k] = a.mass[i];
+            b.mj[k] = a.mass[j];
           }
-          b.ri[k] = a.radius[i];
-          b.rj[k] = a.radius[j];
-          b.mi[k] = a.mass[i];
-          b.mj[k] = a.mass[j];
-        }
-        if (phases >= 2) {
-          if constexpr (cohesive::detail::packet_info<double>::vectorised) {
-            const cohesive::detail::packet_contact<Normal, 3> kernel(law, dt);
-            for (std::size_t k = 0; k + width <= m; k += width)
-              (void)cohesive::detail::pair_packet(kernel, b, k, h, base + k);
+          if (phases >= 2) {
+            if constexpr (cohesive::detail::packet_info<double>::vectorised) {
+              const cohesive::detail::packet_contact<Normal, 3> kernel(law, dt);
+              for (std::size_t k = 0; k + width <= m; k += width)
+                (void)cohesive::detail::pair_packet(kernel, b, k, h, base + k);
+            }
           }
+          checksum += b.d[0][0] + b.force[0][0];  // keeps every phase's stores alive
         }
-        checksum += b.d[0][0] + b.force[0][0];  // keeps every phase's stores alive
-      }
-    }
-    cpu.push_back(thread_seconds() - c0);
-    wall.push_back(wall_seconds() - w0);
-  }
-  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(n));
-  return {median(cpu) * per, median(wall) * per};
+      },
+      [&] { });
 }
 
 /// Diagnostic only: how the contacts' slip state evolves under the scalar loop from fresh
@@ -546,18 +532,13 @@ timing time_batch(const scene& s, const cohesive::dmt_hertz<double>& law, int st
     rate[c] = g.overlap_rate;
     mass[c] = g.effective_mass;
   }
-  std::vector<double> cpu, wall;
-  for (int r = 0; r < repeats; ++r) {
-    const double c0 = thread_seconds(), w0 = wall_seconds();
-    for (int step = 0; step < steps; ++step) {
-      cohesive::batch_force(law, n, overlap.data(), rate.data(), mass.data(), force.data());
-      checksum += force[static_cast<std::size_t>(step) % n];
-    }
-    cpu.push_back(thread_seconds() - c0);
-    wall.push_back(wall_seconds() - w0);
-  }
-  const double per = 1e9 / (static_cast<double>(steps) * static_cast<double>(n));
-  return {median(cpu) * per, median(wall) * per};
+  return time_steps(
+      steps, repeats, n,
+      [&](int step) {
+        cohesive::batch_force(law, n, overlap.data(), rate.data(), mass.data(), force.data());
+        checksum += force[static_cast<std::size_t>(step) % n];
+      },
+      [&] { });
 }
 
 }  // namespace
