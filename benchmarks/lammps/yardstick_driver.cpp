@@ -166,6 +166,18 @@ struct timing {
   double cpu_ns, wall_ns;  // per contact per step, medians over the repeats
 };
 
+/// The atoms' arrays as batch.hpp takes them.
+cohesive::batch_atoms<double, 3> atom_view(atoms& a) {
+  return {a.x.data(),    a.v.data(),     a.omega.data(), a.radius.data(),
+          a.mass.data(), a.force.data(), a.torque.data()};
+}
+
+/// Zero forces and torques, as a host does before each step.
+void clear_forces(atoms& a) {
+  std::fill(a.force.begin(), a.force.end(), 0.0);
+  std::fill(a.torque.begin(), a.torque.end(), 0.0);
+}
+
 /// `repeats` timings of `steps` calls of step(k), k = 0 … steps − 1, with done() after each
 /// timing: the medians, per contact per step, of the thread's CPU time and of the wall time.
 template <class Step, class Done>
@@ -222,8 +234,7 @@ timing time_contact(scene& s, const Contact& law, double dt, int steps, int repe
   return time_steps(
       steps, repeats, s.pairs.size(),
       [&](int) {
-        std::fill(a.force.begin(), a.force.end(), 0.0);
-        std::fill(a.torque.begin(), a.torque.end(), 0.0);
+        clear_forces(a);
         for (std::size_t c = 0; c < s.pairs.size(); ++c) {
           const std::size_t i = 3 * s.pairs[c].i, j = 3 * s.pairs[c].j;
           const auto g =
@@ -255,8 +266,7 @@ timing time_plain_hooke(scene& s, double kn, double gn, double gt, double mu, in
   return time_steps(
       steps, repeats, s.pairs.size(),
       [&](int) {
-        std::fill(a.force.begin(), a.force.end(), 0.0);
-        std::fill(a.torque.begin(), a.torque.end(), 0.0);
+        clear_forces(a);
         for (const contact_pair& p : s.pairs) {
           const double* xi = &a.x[3 * p.i];
           const double* xj = &a.x[3 * p.j];
@@ -353,8 +363,7 @@ timing time_soa(scene& s,
     }
   };
   const auto scatter = [&]() {
-    std::fill(a.force.begin(), a.force.end(), 0.0);
-    std::fill(a.torque.begin(), a.torque.end(), 0.0);
+    clear_forces(a);
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t i = 3 * s.pairs[c].i, j = 3 * s.pairs[c].j;
       for (std::size_t k = 0; k < 3; ++k) {
@@ -376,6 +385,25 @@ timing time_soa(scene& s,
       [&] { checksum += out[0] + (kernel_only ? 0.0 : a.force[0]); });
 }
 
+/// What batch_evaluate_pairs reads besides the atoms: the pair list as two index arrays
+/// (LAMMPS's i and j) and the pairs' histories as arrays by pair (all zero: fresh contacts).
+struct pair_arrays {
+  std::vector<int> first, second;
+  std::vector<double> spring, offset;
+  explicit pair_arrays(const scene& s)
+      : first(s.pairs.size()), second(s.pairs.size()), spring(3 * s.pairs.size(), 0.0),
+        offset(s.pairs.size(), 0.0) {
+    for (std::size_t c = 0; c < s.pairs.size(); ++c) {
+      first[c] = static_cast<int>(s.pairs[c].i);
+      second[c] = static_cast<int>(s.pairs[c].j);
+    }
+  }
+  cohesive::batch_contact_history<double, 3> history() {
+    const std::size_t n = offset.size();
+    return {offset.data(), {spring.data(), spring.data() + n, spring.data() + 2 * n}};
+  }
+};
+
 /// A whole model through batch.hpp's batch_evaluate_pairs: the pair list as two index arrays
 /// (LAMMPS's i and j), the atoms' own arrays, the histories as arrays by pair: geometry and
 /// contact in SIMD lanes, forces and torques added to the atoms.
@@ -385,23 +413,15 @@ timing time_pairs(scene& s,
                   double dt, int steps, int repeats, double& checksum) {
   const std::size_t n = s.pairs.size();
   atoms& a = s.a;
-  std::vector<int> first(n), second(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    first[c] = static_cast<int>(s.pairs[c].i);
-    second[c] = static_cast<int>(s.pairs[c].j);
-  }
-  std::vector<double> spring(3 * n, 0.0), offset(n, 0.0);
-  const cohesive::batch_contact_history<double, 3> h{
-      offset.data(), {spring.data(), spring.data() + n, spring.data() + 2 * n}};
-  const cohesive::batch_atoms<double, 3> view{a.x.data(),      a.v.data(),     a.omega.data(),
-                                              a.radius.data(), a.mass.data(),  a.force.data(),
-                                              a.torque.data()};
+  pair_arrays pairs(s);
+  const auto h = pairs.history();
+  const auto view = atom_view(a);
   return time_steps(
       steps, repeats, n,
       [&](int) {
-        std::fill(a.force.begin(), a.force.end(), 0.0);
-        std::fill(a.torque.begin(), a.torque.end(), 0.0);
-        cohesive::batch_evaluate_pairs(law, n, first.data(), second.data(), view, dt, h);
+        clear_forces(a);
+        cohesive::batch_evaluate_pairs(law, n, pairs.first.data(), pairs.second.data(), view, dt,
+                                       h);
       },
       [&] { checksum += a.force[0] + a.torque[1]; });
 }
@@ -418,45 +438,27 @@ timing time_pair_phases(scene& s,
   using block_type = cohesive::detail::pair_block<double, 3>;
   constexpr std::size_t width = cohesive::detail::packet_info<double>::width;
   const std::size_t n = s.pairs.size();
-  atoms& a = s.a;
-  std::vector<std::size_t> first(n), second(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    first[c] = s.pairs[c].i;
-    second[c] = s.pairs[c].j;
-  }
-  std::vector<double> spring(3 * n, 0.0), offset(n, 0.0);
-  const cohesive::batch_contact_history<double, 3> h{
-      offset.data(), {spring.data(), spring.data() + n, spring.data() + 2 * n}};
+  pair_arrays pairs(s);
+  const auto h = pairs.history();
+  const auto view = atom_view(s.a);
+  const cohesive::detail::pair_kernel<Normal, 3> kernel(law, dt);
   block_type b{};
   return time_steps(
       steps, repeats, n,
       [&](int) {
         for (std::size_t base = 0; base < n; base += block_type::size) {
           const std::size_t m = std::min(block_type::size, n - base);
-          for (std::size_t k = 0; k < m; ++k) {
-            const std::size_t i = first[base + k], j = second[base + k];
-            for (std::size_t q = 0; q < 3; ++q) {
-              b.d[q][k] = a.x[3 * i + q] - a.x[3 * j + q];
-              b.dv[q][k] = a.v[3 * i + q] - a.v[3 * j + q];
-              b.wi[q][k] = a.omega[3 * i + q];
-              b.wj[q][k] = a.omega[3 * j + q];
-            }
-            b.ri[k] = a.radius[i];
-            b.rj[k] = a.radius[j];
-            b.mi[k] = a.mass[i];
-            b.mj[k] = a.mass[j];
-          }
-          if (phases >= 2) {
-            if constexpr (cohesive::detail::packet_info<double>::vectorised) {
-              const cohesive::detail::packet_contact<Normal, 3> kernel(law, dt);
+          cohesive::detail::gather_block(b, pairs.first.data(), pairs.second.data(), view, base,
+                                         m);
+          if constexpr (cohesive::detail::packet_info<double>::vectorised) {
+            if (phases >= 2)
               for (std::size_t k = 0; k + width <= m; k += width)
                 (void)cohesive::detail::pair_packet(kernel, b, k, h, base + k);
-            }
           }
           checksum += b.d[0][0] + b.force[0][0];  // keeps every phase's stores alive
         }
       },
-      [&] { });
+      [&] {});
 }
 
 /// Diagnostic only: how the contacts' slip state evolves under the scalar loop from fresh
@@ -538,7 +540,7 @@ timing time_batch(const scene& s, const cohesive::dmt_hertz<double>& law, int st
         cohesive::batch_force(law, n, overlap.data(), rate.data(), mass.data(), force.data());
         checksum += force[static_cast<std::size_t>(step) % n];
       },
-      [&] { });
+      [&] {});
 }
 
 }  // namespace

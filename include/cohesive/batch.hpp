@@ -395,6 +395,23 @@ contact_result<typename Normal::scalar_type, Dim> evaluate_with_array_history(
   return r;
 }
 
+/// A contact_result into arrays at index i: force[k][i], torque_i[k][i], torque_j[k][i] (k over
+/// Dim and over the angular components). `Vectors` indexes as Scalar* [k] or Scalar [k][n].
+template <class Scalar, int Dim, class Vectors, class Angulars>
+void store_result(const contact_result<Scalar, Dim>& r, Vectors& force, Angulars& torque_i,
+                  Angulars& torque_j, std::size_t i) noexcept {
+  for (int k = 0; k < Dim; ++k) force[k][i] = r.force[k];
+  if constexpr (Dim == 3) {
+    for (int k = 0; k < 3; ++k) {
+      torque_i[k][i] = r.torque_i[k];
+      torque_j[k][i] = r.torque_j[k];
+    }
+  } else {
+    torque_i[0][i] = r.torque_i;
+    torque_j[0][i] = r.torque_j;
+  }
+}
+
 /// The scalar contact i of a batch, through contact::evaluate (the tail of the loop).
 template <class Normal, int Dim>
 void batch_contact_one(const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c,
@@ -416,16 +433,7 @@ void batch_contact_one(const contact<Normal, cundall_strack<typename Normal::sca
   one.effective_radius = S(0);  // not read by a normal + tangential contact
   one.relative_rotation = zero_angular<S, Dim>();
   const contact_result<S, Dim> r = evaluate_with_array_history(c, one, dt, h, i);
-  for (int k = 0; k < Dim; ++k) out.force[k][i] = r.force[k];
-  if constexpr (Dim == 3) {
-    for (int k = 0; k < 3; ++k) {
-      out.torque_i[k][i] = r.torque_i[k];
-      out.torque_j[k][i] = r.torque_j[k];
-    }
-  } else {
-    out.torque_i[0][i] = r.torque_i;
-    out.torque_j[0][i] = r.torque_j;
-  }
+  store_result(r, out.force, out.torque_i, out.torque_j, i);
   out.normal_force[i] = r.normal_force;
 }
 
@@ -612,6 +620,40 @@ struct pair_block {
   alignas(64) Scalar tj[A][size];
 };
 
+/// Pairs base … base + m − 1 of the list gathered into the block's lanes: the differences
+/// x_i − x_j and v_i − v_j (make_geometry's first operations), both spins, radii and masses.
+template <class Scalar, int Dim, class Index>
+void gather_block(pair_block<Scalar, Dim>& b, const Index* first, const Index* second,
+                  const batch_atoms<Scalar, Dim>& atoms, std::size_t base, std::size_t m) noexcept {
+  constexpr std::size_t A = static_cast<std::size_t>(pair_block<Scalar, Dim>::A), D = Dim;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = static_cast<std::size_t>(first[base + k]);
+    const std::size_t j = static_cast<std::size_t>(second[base + k]);
+    for (std::size_t q = 0; q < D; ++q) {
+      b.d[q][k] = atoms.position[D * i + q] - atoms.position[D * j + q];
+      b.dv[q][k] = atoms.velocity[D * i + q] - atoms.velocity[D * j + q];
+    }
+    for (std::size_t q = 0; q < A; ++q) {
+      b.wi[q][k] = atoms.angular_velocity[A * i + q];
+      b.wj[q][k] = atoms.angular_velocity[A * j + q];
+    }
+    b.ri[k] = atoms.radius[i];
+    b.rj[k] = atoms.radius[j];
+    b.mi[k] = atoms.mass[i];
+    b.mj[k] = atoms.mass[j];
+  }
+}
+
+/// The packet kernel batch_evaluate_pairs builds once per call; nothing for a scalar type
+/// without packets (long double), which takes the scalar path throughout.
+struct no_packet_kernel {
+  template <class Contact, class Scalar>
+  no_packet_kernel(const Contact&, Scalar) noexcept {}
+};
+template <class Normal, int Dim>
+using pair_kernel = std::conditional_t<packet_info<typename Normal::scalar_type>::vectorised,
+                                       packet_contact<Normal, Dim>, no_packet_kernel>;
+
 /// Contact c of a block through the scalar make_geometry (geometry_from_differences) and
 /// contact::evaluate: the tail of a block, and a packet with a lane out of the common range.
 template <class Normal, int Dim>
@@ -638,17 +680,7 @@ void pair_one(const contact<Normal, cundall_strack<typename Normal::scalar_type,
   }
   const contact_geometry<S, Dim> g =
       geometry_from_differences<S, Dim>(d, dv, wi, wj, b.ri[k], b.rj[k], b.mi[k], b.mj[k]);
-  const contact_result<S, Dim> r = evaluate_with_array_history(c, g, dt, h, pair);
-  for (int q = 0; q < Dim; ++q) b.force[q][k] = r.force[q];
-  if constexpr (Dim == 3) {
-    for (int q = 0; q < 3; ++q) {
-      b.ti[q][k] = r.torque_i[q];
-      b.tj[q][k] = r.torque_j[q];
-    }
-  } else {
-    b.ti[0][k] = r.torque_i;
-    b.tj[0][k] = r.torque_j;
-  }
+  store_result(evaluate_with_array_history(c, g, dt, h, pair), b.force, b.ti, b.tj, k);
 }
 
 /// Packet k..k+width of a block: make_geometry (geometry_from_differences) in lanes, then the
@@ -765,27 +797,13 @@ void batch_evaluate_pairs(
     for (std::size_t p = 0; p < D; ++p) atoms.force[D * run + p] = run_force[p];
     for (std::size_t p = 0; p < A; ++p) atoms.torque[A * run + p] = run_torque[p];
   };
+  const detail::pair_kernel<Normal, Dim> kernel(c, dt);
+  (void)kernel;  // (unused without packets)
   for (std::size_t base = 0; base < n; base += block_type::size) {
     const std::size_t m = n - base < block_type::size ? n - base : block_type::size;
-    for (std::size_t k = 0; k < m; ++k) {  // gather
-      const std::size_t i = static_cast<std::size_t>(first[base + k]);
-      const std::size_t j = static_cast<std::size_t>(second[base + k]);
-      for (std::size_t q = 0; q < D; ++q) {
-        b.d[q][k] = atoms.position[D * i + q] - atoms.position[D * j + q];
-        b.dv[q][k] = atoms.velocity[D * i + q] - atoms.velocity[D * j + q];
-      }
-      for (std::size_t q = 0; q < A; ++q) {
-        b.wi[q][k] = atoms.angular_velocity[A * i + q];
-        b.wj[q][k] = atoms.angular_velocity[A * j + q];
-      }
-      b.ri[k] = atoms.radius[i];
-      b.rj[k] = atoms.radius[j];
-      b.mi[k] = atoms.mass[i];
-      b.mj[k] = atoms.mass[j];
-    }
+    detail::gather_block(b, first, second, atoms, base, m);
     std::size_t k = 0;
     if constexpr (info::vectorised) {
-      const detail::packet_contact<Normal, Dim> kernel(c, dt);  // a few broadcasts per block
       for (; k + info::width <= m; k += info::width)
         if (!detail::pair_packet(kernel, b, k, h, base + k))
           for (std::size_t lane = k; lane < k + info::width; ++lane)
