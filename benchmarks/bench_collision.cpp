@@ -1,6 +1,6 @@
 // benchmarks/bench_collision.cpp: the cost of critical_velocity to 1e-8 relative (Google
-// Benchmark), for Q in {1, 10, 100} and each law, against the target of issue 3: under 5 ms for
-// Q <= 100 on one core.
+// Benchmark), for Q in {1, 10, 100} and each law, against the target of under 5 ms for Q <= 100
+// on one core (docs/performance.md, "The critical sticking velocity").
 //
 //   bench_collision --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //

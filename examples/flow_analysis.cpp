@@ -9,9 +9,10 @@
 //
 // Parameters:
 //   Hertzian-DMT  the ranges of SI Fig. S5: N_c/(mg) 25–100, k_n/(mg/d^{3/2}) 1e6–1e7, Q 9.5–22
-//   Hookean-JKR   the main text's ranges are not in our sources (PHYSICS.md §5 gives only the
-//                 Hertzian and hysteretic sets); the example uses N_c/(mg) 25–100 and k_n/(mg/d)
-//                 2e5 (the SI Fig. S6 stiffness) to 2e6, Q 1–10, as typical values, not the paper's.
+//   Hookean-JKR   the SI gives parameter sets only for the Hertzian and hysteretic laws (Figs. S5
+//                 and S6), and the main text's ranges were not checked; the example uses N_c/(mg)
+//                 25–100 and k_n/(mg/d) 2e5 (the SI Fig. S6 stiffness) to 2e6, Q 1–10, as
+//                 typical values, not the paper's.
 //   the state at which C^eff and I are printed: P = 10 mg/d², γ̇ = 0.5 sqrt(g/d) (illustrative).
 //
 // Printed: N_c^eff, C^eff and I for those parameters; μ(I, C^eff) for the SI 8 presets; the

@@ -7,7 +7,7 @@
 // mg, lengths in d, times in sqrt(d/g), velocities in sqrt(gd), energies in mgd. Two identical
 // particles collide, so m_eff = m/2 (docs/conventions.md).
 //
-// Parameters (../shared/PHYSICS.md §5, SI Figs. S5 and S6):
+// Parameters (docs/models.md, the table at the top; SI Figs. S5 and S6):
 //   Hookean-JKR             k_n = 2e5 mg/d,        N_c = 100 mg, Q = 10
 //   Hertzian-DMT            k_n = 1e6 mg/d^{3/2},  N_c = 100 mg, Q = 10
 //   hysteretic Hookean-DMT  k_n = 2e5 mg/d, k'_n = 2 k_n, N_c = 100 mg, Q = 0.94

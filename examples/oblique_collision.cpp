@@ -12,7 +12,8 @@
 // Units: d = 1 (particle diameter), m = 1 (mass of ONE particle), g = 1: forces in mg, lengths in
 // d, times in sqrt(d/g), velocities in sqrt(gd), spins in sqrt(g/d).
 //
-// The contact (PHYSICS.md §1, §5, §5b): Hookean-JKR with k_n = 2e5 mg/d, N_c = 100 mg, Q = 10;
+// The contact (docs/models.md, "Hookean-JKR"; docs/contact.md, "Tangential friction"):
+// Hookean-JKR with k_n = 2e5 mg/d, N_c = 100 mg, Q = 10;
 // Cundall–Strack friction from cundall_strack::matching (k_t = (2/7) k_n, γ_t = γ_n), μ = 0.5,
 // Thornton's Coulomb limit μ|N_el + 2 N_c| (the default); with --rolling also rolling resistance
 // (rolling_sds: k_r = k_t/4, γ_r = 0, μ_r = 0.1). Two identical spheres, I = (2/5) m R², meet with

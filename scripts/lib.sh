@@ -27,8 +27,3 @@ ensure_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y --no-install-recommends "${missing[@]}"
 }
-
-# build_jobs: the parallelism for builds and ctest (JOBS, else 2).
-build_jobs() {
-  echo "${JOBS:-2}"
-}

@@ -27,12 +27,12 @@ ensure_packages cmake make g++ libeigen3-dev libgsl-dev
 
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$compiler" \
   -DCOHESIVE_BUILD_EXAMPLES=ON -DCOHESIVE_BUILD_TESTS=OFF -DCOHESIVE_BUILD_BENCHMARKS=OFF
-cmake --build "$build_dir" --target laws_table binary_collision --parallel "$(build_jobs)"
+cmake --build "$build_dir" --target laws_table binary_collision --parallel "${JOBS:-2}"
 
 for name in laws_table binary_collision; do
-  exe="$(find "$build_dir" -type f -name "$name" -perm -u+x | head -n 1)"
-  if [ -z "$exe" ]; then
-    echo "run_example.sh: the $name executable was not found under $build_dir" >&2
+  exe="$build_dir/examples/$name"
+  if [ ! -x "$exe" ]; then
+    echo "run_example.sh: the $name executable was not found at $exe" >&2
     exit 1
   fi
   echo

@@ -23,6 +23,12 @@ root="$(cd "$here/.." && pwd)"
 # shellcheck source=lib.sh
 source "$here/lib.sh"
 
+# usage: print this file's header comment (from line 2 to the first line that is not a
+# comment), without the leading "# ".
+usage() {
+  sed -n '2,${/^#/!q;s/^# \{0,1\}//;p;}' "$here/$(basename "${BASH_SOURCE[0]}")"
+}
+
 compiler="${CXX:-g++}"
 std=17
 sanitize=0
@@ -39,7 +45,7 @@ while [ $# -gt 0 ]; do
     --build-type) build_type="$2"; shift 2 ;;
     --no-install) install=0; shift ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) usage; exit 0 ;;
     *) echo "run_tests.sh: unknown option $1 (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -98,9 +104,9 @@ case "$(sed -n 's/^CMAKE_GENERATOR:INTERNAL=//p' "$build_dir/CMakeCache.txt")" i
   Ninja) keep_going=(-- -k 0) ;;
 esac
 build_ok=1
-cmake --build "$build_dir" --parallel "$(build_jobs)" "${keep_going[@]}" || build_ok=0
+cmake --build "$build_dir" --parallel "${JOBS:-2}" "${keep_going[@]}" || build_ok=0
 tests_ok=1
-ctest --test-dir "$build_dir" --output-on-failure --parallel "$(build_jobs)" || tests_ok=0
+ctest --test-dir "$build_dir" --output-on-failure --parallel "${JOBS:-2}" || tests_ok=0
 if [ "$build_ok" = 0 ] || [ "$tests_ok" = 0 ]; then
   [ "$build_ok" = 0 ] && echo "== cohesive tests: the BUILD FAILED (see the errors above)" >&2
   [ "$tests_ok" = 0 ] && echo "== cohesive tests: some tests FAILED or were not built" >&2

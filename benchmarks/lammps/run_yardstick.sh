@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The LAMMPS yardstick (issue 6; docs/lammps.md "Speed"), in one command:
+# The LAMMPS yardstick (docs/lammps.md, "Speed"; docs/performance.md, "Against LAMMPS"), in one
+# command:
 #   benchmarks/lammps/run_yardstick.sh BUILD_DIR [repeats [NATIVE_BUILD_DIR]]
 # 1. Debian's lmp runs yardstick.in (8788 spheres, 52728 contacts, 2000 steps, newton on: LAMMPS's
 #    fastest setting) for granular hooke, hooke + linear_history, dmt, dmt + linear_history, with

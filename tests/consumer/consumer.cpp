@@ -1,8 +1,8 @@
 // A program outside the library, as a host DEM code would be: it includes the public headers
 // only (the installed ones in the find_package consumer), builds each normal law from the
-// contract names of ../../../shared/DESIGN.md (the `params` aggregate, the field-order
-// constructor, `from_quality_factor`), and checks the closed forms against values computed
-// here, independently, from the formulas of PHYSICS.md. Exits 1 with a message per failure.
+// public names of docs/concepts.md (the `params` aggregate, the field-order constructor,
+// `from_quality_factor`), and checks the closed forms against values computed here,
+// independently, from the formulas of docs/models.md. Exits 1 with a message per failure.
 //
 // Shared by the consumer projects find_package/, add_subdirectory/ and fetch_content/.
 #include <cohesive/dmt_hertz.hpp>

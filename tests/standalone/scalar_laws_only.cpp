@@ -1,6 +1,6 @@
 // The scalar normal laws on their own: compiled with the library's include directory alone,
-// neither Eigen nor GSL on the include path (DESIGN.md: "a scalar law header must compile with
-// neither Eigen nor GSL"). Every member of each law is instantiated for float, double and
+// neither Eigen nor GSL on the include path (a scalar law header needs nothing but the standard
+// library; README.md). Every member of each law is instantiated for float, double and
 // long double (explicit instantiation), and a tiny sanity check runs for each. Returns 0 or 1.
 #include <cohesive/dmt_hertz.hpp>
 #include <cohesive/dmt_hooke_hysteretic.hpp>

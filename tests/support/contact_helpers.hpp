@@ -4,9 +4,10 @@
 // independent Coulomb limits, random step sequences and a velocity-Verlet integrator.
 //
 // Units throughout: particle diameter d = 1 (R = 1/2), mass of one particle m = 1, g = 1
-// (PHYSICS.md §5: k_n = 2e5 mg/d, N_c = 100 mg, Q = 10). Every parameter below is a dyadic
-// rational with at most 24 significant bits, so that the float and the double instances of a
-// law hold exactly the same values and float-versus-double differences measure rounding only.
+// (docs/models.md, the Hookean-JKR column of the first table: k_n = 2e5 mg/d, N_c = 100 mg,
+// Q = 10). Every parameter below is a dyadic rational with at most 24 significant bits, so that
+// the float and the double instances of a law hold exactly the same values and
+// float-versus-double differences measure rounding only.
 #pragma once
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,5 @@
-// Unit tests of cohesive/coarse_graining.hpp (PHYSICS.md §7; seed SI 3, SI Eq. 3):
+// Unit tests of cohesive/coarse_graining.hpp (SI 3, SI Eq. 3; docs/analysis.md,
+// "Coarse-grained stress"):
 //   σ = (1/V) Σ_contacts F_ij ⊗ x_ij + (1/V) Σ_particles m_p (c_p − v)(c_p − v)
 // in slab and box bins, with the binning rules of the header (particle centre; a branch split
 // among the bins it crosses in proportion to its length inside each; parts outside the grid

@@ -1,5 +1,5 @@
-// Unit tests of whole contacts (contact.hpp, geometry.hpp, issue 4), part 1: the history layout
-// (sizeof of every composition, pinned at compile time), the geometry (hand computations, an
+// Unit tests of whole contacts (contact.hpp, geometry.hpp; docs/contact.md), part 1: the
+// history layout (sizeof of every composition, pinned at compile time), the geometry (hand computations, an
 // independent formula, walls, coincident centres, the plain-array entry point), action and
 // reaction with angular-momentum balance, a 3D contact confined to a plane against the 2D
 // contact, and the power overload against the plain one.

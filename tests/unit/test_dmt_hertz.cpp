@@ -1,5 +1,5 @@
-// Unit tests of cohesive::dmt_hertz (PHYSICS.md §2, seed SI 1 and SI Eq. 1): every closed form
-// against an independent computation (a root, minimum or integral of elastic_force found
+// Unit tests of cohesive::dmt_hertz (SI 1 and SI Eq. 1; docs/models.md, "Hertzian-DMT"): every
+// closed form against an independent computation (a root, minimum or integral of elastic_force found
 // numerically, or a quantity measured by integrating m_eff δ'' = −N(δ, δ') with RK4), over
 // log-uniform random parameters with fixed seeds, in float, double and long double.
 //
@@ -43,7 +43,7 @@ real physics_force(real k, real nc, real gamma, real d, real rate, real m_eff) {
 real force_scale(real k, real nc, real gamma, real d, real rate, real m_eff) {
   return k * std::pow(d, 1.5L) + nc + std::fabs(m_eff * gamma * std::sqrt(d) * rate);
 }
-/// U(δ) = (2/5) k δ^{5/2} − N_c δ (PHYSICS.md §2).
+/// U(δ) = (2/5) k δ^{5/2} − N_c δ (docs/models.md, "Hertzian-DMT").
 real physics_potential(real k, real nc, real d) {
   return 2 * k * std::pow(d, 2.5L) / 5 - nc * d;
 }

@@ -1,4 +1,5 @@
-// Unit tests of cohesive::dmt_hooke_hysteretic (PHYSICS.md §3, seed SI 2 and Fig. S2).
+// Unit tests of cohesive::dmt_hooke_hysteretic (SI 2 and Fig. S2; docs/models.md, "Hysteretic
+// Hookean-DMT").
 //
 // The law is judged against an independent formulation written here, the "play operator":
 // the present unloading/reloading line (slope k'_n) meets the loading line N = k_n δ at an
@@ -140,7 +141,7 @@ TEMPLATE_TEST_CASE("dmt_hooke_hysteretic: the path A…J of Fig. S2, segment by 
   // Waypoints in units of w = N_c/(k'−k), chosen to look like the sketch: C at δ = w (where
   // the pull-off force first reaches N_c); loading A→B→C→D→E to δ_E = 4w; unloading E→F on the
   // line of slope k'; either back F→E and on along the loading line E→H, or on down F→G to
-  // δ_min = δ_E − w = 3w (the seed's "CFG"), along the adhesive line G→I, then reloading I→J→D
+  // δ_min = δ_E − w = 3w (SI 2's "CFG"), along the adhesive line G→I, then reloading I→J→D
   // on a new line of slope k' that meets the loading line at δ_D = δ_I + w = 3w < δ_E, and on
   // along the loading line beyond D. Plus a shallow loading to B (below C) whose unloading
   // never reaches the adhesive line: pull-off (k'−k) δ_B < N_c.

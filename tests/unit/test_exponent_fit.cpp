@@ -1,5 +1,5 @@
-// Unit tests of cohesive/exponent_fit.hpp (seed SI 4, Fig. S3; SI 6): power-law fits on
-// logarithms, and the combined-R² map over the exponents (a, b) of N_c^eff.
+// Unit tests of cohesive/exponent_fit.hpp (SI 4, Fig. S3; SI 6; docs/analysis.md): power-law
+// fits on logarithms, and the combined-R² map over the exponents (a, b) of N_c^eff.
 //
 // Synthetic flow records are made here: N_c, k_n, Q, d drawn log-uniformly with a fixed seed,
 // x = N_c (N_c/(k_n d^c))^a Q^{−b} computed here in long double by logarithms (not by

@@ -1,12 +1,12 @@
-// Unit tests of cohesive::jkr_hooke (PHYSICS.md §1): every closed form against an independent
-// computation — a root or minimum found numerically from elastic_force, an energy integrated
+// Unit tests of cohesive::jkr_hooke (docs/models.md, "Hookean-JKR"): every closed form against an
+// independent computation — a root or minimum found numerically from elastic_force, an energy integrated
 // numerically from it, a frequency, quality factor, restitution, duration or depth measured by
 // integrating m_eff δ'' = −N(δ, δ') with the RK4 of tests/support/oracles.hpp — over
 // log-uniform random parameters with fixed seeds, in float, double and long double.
 //
 // Parameter ranges: k_n ∈ [1e-6, 1e7] (13 decades), N_c ∈ [1e-3, 1e4] (7 decades), particle
 // mass m ∈ [1e-4, 1e4]. The law in T is built from values representable in T; the oracle is the
-// same law (or the formula of PHYSICS.md) in long double with the same values, so that the
+// same law (or the formula of docs/models.md) in long double with the same values, so that the
 // difference measures T's rounding and the oracle's error only.
 //
 // Tolerances are written c·ε_T·S + (oracle error), where S is the sum of the magnitudes of the
@@ -45,7 +45,8 @@ draw<T> draw_parameters(oracle::random_source& r) {
   return d;
 }
 
-/// PHYSICS.md §1, written out here: N = k δ − sqrt(4 N_c k δ) + m_eff γ δ̇ (δ > 0).
+/// The law of docs/models.md, "Hookean-JKR", written out here:
+/// N = k δ − sqrt(4 N_c k δ) + m_eff γ δ̇ (δ > 0).
 real physics_force(real k, real nc, real gamma, real d, real rate, real m_eff) {
   return k * d - std::sqrt(4 * nc * k * d) + m_eff * gamma * rate;
 }
@@ -53,7 +54,7 @@ real physics_force(real k, real nc, real gamma, real d, real rate, real m_eff) {
 real force_scale(real k, real nc, real gamma, real d, real rate, real m_eff) {
   return k * d + std::sqrt(4 * nc * k * d) + std::fabs(m_eff * gamma * rate);
 }
-/// U(δ) = ½ k δ² − (2/3) sqrt(4 N_c k) δ^{3/2} (PHYSICS.md §1).
+/// U(δ) = ½ k δ² − (2/3) sqrt(4 N_c k) δ^{3/2} (docs/models.md, "Hookean-JKR").
 real physics_potential(real k, real nc, real d) {
   return k * d * d / 2 - 2 * std::sqrt(4 * nc * k) * d * std::sqrt(d) / 3;
 }
@@ -70,7 +71,7 @@ real numerical_equilibrium(const jkr_hooke<real>& law) {
 
 // ---- the kernel -------------------------------------------------------------------------
 
-TEMPLATE_TEST_CASE("jkr_hooke: force and elastic_force are the formula of PHYSICS.md §1",
+TEMPLATE_TEST_CASE("jkr_hooke: force and elastic_force are the formula of docs/models.md",
                    "[jkr_hooke]", float, double, long double) {
   using T = TestType;
   oracle::random_source r(0x1a01);
@@ -227,7 +228,7 @@ TEMPLATE_TEST_CASE("jkr_hooke: separation_work and well_depth are integrals of e
                         (4 * oracle::eps<T>() + 128 * oracle::eps<real>()) * well_scale);
     COHESIVE_CHECK_NEAR(law.separation_work(law.equilibrium_overlap()), law.well_depth(),
                         8 * oracle::eps<T>() * well_scale);
-    // U(δ_eq) = −(2/3) N_c δ_eq (PHYSICS.md), from the formula.
+    // U(δ_eq) = −(2/3) N_c δ_eq (docs/models.md), from the formula.
     COHESIVE_CHECK_NEAR(law.well_depth(), -physics_potential(p.k, p.nc, 4 * p.nc / p.k),
                         (4 * oracle::eps<T>() + 8 * oracle::eps<real>()) * well_scale);
   }
@@ -335,7 +336,7 @@ TEMPLATE_TEST_CASE("jkr_hooke: restitution_without_adhesion and contact_time mat
                         (8 * oracle::eps<T>() * (1 + y) + 1e-12L) * e);
     COHESIVE_CHECK_NEAR(law.contact_time(static_cast<T>(p.m)), c.contact_time,
                         (8 * oracle::eps<T>() + 1e-12L) * c.contact_time);
-    // And PHYSICS.md's form in Q: e = exp(−π / sqrt(8 Q² − 1)), Q = sqrt(k/m)/γ_n.
+    // And the form in Q of docs/models.md: e = exp(−π / sqrt(8 Q² − 1)), Q = sqrt(k/m)/γ_n.
     const real q = std::sqrt(p.k / p.m) / gamma;
     COHESIVE_CHECK_NEAR(e, std::exp(-cohesive::detail::pi<real>() / std::sqrt(8 * q * q - 1)),
                         1e-12L * e);

@@ -2,7 +2,7 @@
 // dmt_hertz::from_material against the numbers LAMMPS's
 //   pair_style granular
 //   pair_coeff * * dmt E eta_n0 nu gamma ... damping viscoelastic
-// uses, for the deck of PEERS.md (E = 1e7 Pa, ν = 0.3, γ = 0.05 J/m² per surface, R = 1 mm,
+// uses, for the deck of adapters/lammps/checks/collision.in (E = 1e7 Pa, ν = 0.3, γ = 0.05 J/m² per surface, R = 1 mm,
 // identical spheres, ρ = 2500 kg/m³). The LAMMPS numbers are computed here by hand from
 // LAMMPS's own formulas (src/GRANULAR/pair_granular.cpp, 2022):
 //   E_L   = (4/3) mix_stiffnessE(E, E, ν, ν),  mix_stiffnessE = 1/((1−ν_i²)/E_i + (1−ν_j²)/E_j)
@@ -102,8 +102,8 @@ TEMPLATE_TEST_CASE("material: effective modulus, radius and mass", "[material]",
 TEMPLATE_TEST_CASE("material: dmt_hertz::from_material reproduces LAMMPS's dmt model with "
                    "viscoelastic damping", "[material][lammps]", float, double, long double) {
   using T = TestType;
-  // PEERS.md deck: pair_coeff * * dmt 1.0e7 eta_n0 0.3 0.05 ... damping viscoelastic, two
-  // identical spheres of radius 1 mm and density 2500.
+  // The deck of adapters/lammps/checks/collision.in: pair_coeff * * dmt 1.0e7 eta_n0 0.3 0.05
+  // ... damping viscoelastic, two identical spheres of radius 1 mm and density 2500.
   const real youngs = 1e7L, poisson = 0.3L, gamma = 0.05L, radius = 1e-3L, density = 2500;
   // LAMMPS, by hand.
   const real mix = 1 / ((1 - poisson * poisson) / youngs + (1 - poisson * poisson) / youngs);

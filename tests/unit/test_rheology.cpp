@@ -1,4 +1,4 @@
-// Unit tests of cohesive/rheology.hpp (PHYSICS.md §6; seed SI 8, SI Eq. 5):
+// Unit tests of cohesive/rheology.hpp (SI 8, SI Eq. 5; docs/analysis.md, "Rheology"):
 //   μ(0, I)      = μ_s + (μ_m − μ_s) / (1 + I_0 / I)
 //   μ(C^eff, I)  = μ(0, I) + 1.31 C^eff / (1 − β ln(1 − I / (1 + α C^eff)^{1/2}))
 // Expected values are computed here in long double from the formulas as printed (with log(1 − x),

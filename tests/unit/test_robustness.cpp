@@ -1,5 +1,5 @@
-// The extreme-parameter matrix of the three normal laws (issue 7, item 2; docs/robustness.md):
-// stiffness over twelve decades, adhesion from 0 to 1e4 times the weight scale, Q from 0.05 to
+// The extreme-parameter matrix of the three normal laws (docs/robustness.md, "The
+// extreme-parameter matrix"): stiffness over twelve decades, adhesion from 0 to 1e4 times the weight scale, Q from 0.05 to
 // 1e4, k'_n/k_n from 1 + 1e-9 to 1e3, overlaps from 1e-300 to 1e300 times the natural overlap
 // (δ_eq, N_c/k_n for the hysteretic law, or the weight overlap m g/k_n when N_c = 0), in float and
 // double. Every law must give finite, documented results or a clear error:

@@ -1,5 +1,5 @@
-// Errors (issue 7, item 5; docs/robustness.md, "Errors"): every public constructor validates and
-// says what is wrong; the noexcept check() of each law and part agrees with its throwing
+// Errors (docs/robustness.md, "Errors"): every public constructor validates and says what is
+// wrong; the noexcept check() of each law and part agrees with its throwing
 // constructors on every parameter set; the analysis helpers, which do not validate (they are
 // noexcept kernels of closed forms), do what docs/robustness.md's table says with out-of-domain
 // arguments. (tests/unit/test_validation.cpp checks each field of the laws one at a time; this

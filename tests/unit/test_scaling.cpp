@@ -1,4 +1,4 @@
-// Unit tests of cohesive/scaling.hpp (PHYSICS.md §5; main text Eq. 2, seed SI 4, SI 6 Eq. 4):
+// Unit tests of cohesive/scaling.hpp (main text Eq. 2, SI 4, SI 6 Eq. 4; docs/analysis.md):
 // the dynamic effective adhesion N_c^eff = N_c (N_c/(k_n d^c))^a Q^{−b}, the cohesion number
 // C = N_c/(P d²) and the inertial number I = γ̇ d / sqrt(P/ρ).
 //
@@ -36,8 +36,8 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
 
-/// PHYSICS.md §5 in long double by logarithms: N_c^eff = exp((1+a) ln N_c − a ln k − a c ln d
-/// − b ln Q).
+/// The effective adhesion of docs/analysis.md in long double by logarithms:
+/// N_c^eff = exp((1+a) ln N_c − a ln k − a c ln d − b ln Q).
 real physics_effective_adhesion(real nc, real k, real q, real d, real a, real b, real c) {
   return std::exp((1 + a) * std::log(nc) - a * std::log(k) - a * c * std::log(d) - b * std::log(q));
 }
@@ -166,7 +166,7 @@ TEST_CASE("effective_adhesion: Q = +inf gives 0, zero adhesion gives 0", "[scali
 
 // ---- the formula over random parameters ---------------------------------------------------
 
-TEMPLATE_TEST_CASE("effective_adhesion equals the formula of PHYSICS.md §5 over random inputs",
+TEMPLATE_TEST_CASE("effective_adhesion equals the formula of main text Eq. 2 over random inputs",
                    "[scaling]", float, double) {
   using T = TestType;
   const real tol = 16 * oracle::eps<T>();

@@ -1,7 +1,8 @@
-// Parameter validation (DESIGN.md "Contract", errors.hpp): every parameter is rejected when zero,
-// negative, NaN or infinite where the physics forbids it, by both constructors (the `params`
-// aggregate and the field-order one), by the noexcept `check()`, by the named factories
-// (from_quality_factor, from_material, from_surface_energy) and by the material helpers, always
+// Parameter validation (docs/concepts.md; docs/conventions.md, "Errors"; errors.hpp): every
+// parameter is rejected when zero, negative, NaN or infinite where the physics forbids it, by
+// both constructors (the `params` aggregate and the field-order one), by the noexcept `check()`,
+// by the named factories (from_quality_factor, from_material, from_surface_energy) and by the
+// material helpers, always
 // with cohesive::invalid_parameter (a std::invalid_argument) whose message names the law, the
 // field, the value and the rule, and whose field() names the field.
 #include <catch2/catch.hpp>
