@@ -880,7 +880,7 @@ void bench_contact(benchmark::State& state, std::size_t footprint) {
                    g.arm_j = c.arm_j;
                    g.effective_mass = c.mass;
                    cohesive::batch_contact_history<S, Dim> h{};
-                   h.unloading_offset = nullptr;
+                   h.normal_history = nullptr;
                    for (int k = 0; k < Dim; ++k) h.spring[k] = c.spring[k];
                    cohesive::batch_contact_result<S, Dim> r{};
                    for (int k = 0; k < Dim; ++k) r.force[k] = c.force[k];

@@ -12,7 +12,7 @@
 // scene whose every input is finite never leaves a NaN spring where the scalar loop's is finite
 // and small (|ξ| k_t below the square root of the largest value: batch_evaluate compares squared
 // norms, the documented limit of docs/robustness.md).
-#include <cohesive/batch.hpp>
+#include <cohesive/pairs.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -95,7 +95,7 @@ void run(byte_source& in) {
     offset[p] = arbitrary_history ? fuzz::anything<T>(in, scale) : T(0);
   }
   cohesive::batch_contact_history<T, Dim> h{};
-  h.unloading_offset = offset.get();
+  h.normal_history = offset.get();
   for (std::size_t k = 0; k < D; ++k) h.spring[k] = spring.get() + k * n;
   // The scalar loop's histories, from the same start, for the checks.
   using C = cohesive::contact<Law, cohesive::cundall_strack<T, Dim>>;

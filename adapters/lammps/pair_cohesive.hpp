@@ -134,7 +134,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     } catch (const cohesive::invalid_parameter& e) {
       fail(std::string("pair ") + Law::name + ": " + e.what());
     }
-    return radius_max_[ui] + radius_max_[uj];
+    // The largest radii of the two types, and how far beyond contact the law acts.
+    return radius_max_[ui] + radius_max_[uj] +
+           cohesive::interaction_range(contacts_[index(i, j)]->normal());
   }
 
   void compute(int eflag, int vflag) override {
@@ -163,16 +165,19 @@ class pair_cohesive : public LAMMPS_NS::Pair {
         const int j = jlist[jj] & NEIGHMASK;
         double* slot = slots + static_cast<std::size_t>(jj) * history_width;
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        const double reach = radius[i] + radius[j];
+        const contact_type& law = *contacts_[index(type[i], type[j])];
+        // Out of the law's reach (the radii plus its range beyond contact): a fresh contact
+        // next time. Within it, the law says whether it acts (normal_law.hpp).
+        const double reach = radius[i] + radius[j] + cohesive::interaction_range(law.normal());
         if (dx * dx + dy * dy + dz * dz >= reach * reach) {
-          std::fill(slot, slot + history_width, 0.0);  // apart: a fresh contact next time
+          std::fill(slot, slot + history_width, 0.0);
           continue;
         }
-        const contact_type& law = *contacts_[index(type[i], type[j])];
         const cohesive::contact_geometry<double, 3> g = cohesive::make_geometry<3>(
             x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j], rmass[i], rmass[j]);
         history_type h;
         std::memcpy(static_cast<void*>(&h), slot, sizeof(history_type));  // trivially copyable
+        const bool acting = cohesive::engaged(law.normal(), g.overlap, h.normal());
         // At set-up the force comes from the stored history, not advanced (dt = 0: no spring
         // increment) and not stored, as LAMMPS granular does (historyupdate).
         const cohesive::contact_result<double, 3> r = law.evaluate(g, advance_history ? dt : 0.0, h);
@@ -188,7 +193,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
             torque[j][k] += r.torque_j[k];
           }
         }
-        contacts += j < nlocal ? 1.0 : 0.5;  // newton off: a ghost pair is also counted there
+        if (acting) contacts += j < nlocal ? 1.0 : 0.5;  // newton off: a ghost pair counts twice
         if (evflag) {
           const double energy = eflag_either ? elastic_energy(law, g.overlap, h) : 0.0;
           ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, r.force[0], r.force[1], r.force[2], dx, dy, dz);

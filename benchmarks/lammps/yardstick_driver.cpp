@@ -45,7 +45,7 @@
 #include <string>
 #include <vector>
 
-#include "cohesive/batch.hpp"
+#include "cohesive/pairs.hpp"
 #include "cohesive/contact.hpp"
 #include "cohesive/dmt_hertz.hpp"
 #include "cohesive/jkr_hooke.hpp"
@@ -428,8 +428,8 @@ timing time_pairs(scene& s,
 
 /// Diagnostic only: batch_evaluate_pairs's block loop cut short after its first phases, to split
 /// its cost: `phases` = 1 gathers each block (the atoms' fields by pair index into lanes), 2 also
-/// computes the geometry and the contact in packets (detail::pair_packet), without adding the
-/// results to the atoms. (A copy of the loop in batch.hpp, on its detail:: pieces; the full
+/// computes the geometry and the contact in lanes (detail::pair_lanes), without adding the
+/// results to the atoms. (A copy of the loop in pairs.hpp, on its detail:: pieces; the full
 /// function is time_pairs.)
 template <class Normal>
 timing time_pair_phases(scene& s,
@@ -441,7 +441,6 @@ timing time_pair_phases(scene& s,
   pair_arrays pairs(s);
   const auto h = pairs.history();
   const auto view = atom_view(s.a);
-  const cohesive::detail::pair_kernel<Normal, 3> kernel(law, dt);
   block_type b{};
   return time_steps(
       steps, repeats, n,
@@ -451,9 +450,10 @@ timing time_pair_phases(scene& s,
           cohesive::detail::gather_block(b, pairs.first.data(), pairs.second.data(), view, base,
                                          m);
           if constexpr (cohesive::detail::packet_info<double>::vectorised) {
+            const cohesive::detail::lanes<double> step(dt);
             if (phases >= 2)
               for (std::size_t k = 0; k + width <= m; k += width)
-                (void)cohesive::detail::pair_packet(kernel, b, k, h, base + k);
+                (void)cohesive::detail::pair_lanes(law, step, b, k, h, base + k);
           }
           checksum += b.d[0][0] + b.force[0][0];  // keeps every phase's stores alive
         }

@@ -61,10 +61,13 @@ struct contact_entry {
   std::uint64_t key;                        ///< (i << 32) | j, i < j: the list's sort order
   vector<Dim> shift;                        ///< j's image for i is x_j + shift (periodic axes)
   typename Contact::history_type history;   ///< {} = a fresh contact (or not touching)
-  double overlap;                           ///< δ of the last evaluation; touching when > 0
-  vector<Dim> force;                        ///< force on i (on j: −force); 0 when not touching
+  double overlap;                           ///< δ of the last evaluation
+  bool acting;                              ///< whether the law acted in the last evaluation
+  vector<Dim> force;                        ///< force on i (on j: −force); 0 when not acting
   vector<Dim> branch;                       ///< x_i − x_j (j's image)
-  bool touching() const noexcept { return overlap > 0; }
+  /// Whether the pair interacted in the last step: the normal law was engaged (normal_law.hpp;
+  /// for the paper's laws, δ > 0; a law acting beyond contact acts at δ < 0 too).
+  bool touching() const noexcept { return acting; }
 };
 
 inline std::uint64_t pair_key(std::size_t i, std::size_t j) noexcept {
@@ -209,7 +212,9 @@ class simulation {
   }
 
  private:
-  static ang zero_angular() noexcept { return cohesive::detail::zero_angular<double, Dim>(); }
+  static ang zero_angular() noexcept { return cohesive::zero_angular<double, Dim>(); }
+  /// How far beyond contact the normal law acts (normal_law.hpp): pairs are listed that close.
+  double range() const noexcept { return cohesive::interaction_range(contact_.normal()); }
   static double spin_squared(const ang& w) noexcept {
     if constexpr (Dim == 3) return w.squaredNorm();
     else return w * w;
@@ -239,7 +244,7 @@ class simulation {
 
   // ---- the cell list: cells at least 2 R_max + skin wide -------------------------------------
   void build_cells() {
-    const double reach = 2 * max_radius_ + s_.skin;
+    const double reach = 2 * max_radius_ + range() + s_.skin;
     lower_ = vec::Zero();
     vec upper = vec::Zero();
     for (int k = 0; k < Dim; ++k) {
@@ -343,13 +348,13 @@ class simulation {
       for_each_neighbour(i, [&](std::size_t j) {
         if (is_fixed(i) && is_fixed(j)) return;
         const vec xj = nearest_image(position_[i], position_[j]);
-        const double reach = radius_[i] + radius_[j] + s_.skin;
+        const double reach = radius_[i] + radius_[j] + range() + s_.skin;
         if ((position_[i] - xj).squaredNorm() < reach * reach) near_.push_back(j);
       });
       std::sort(near_.begin(), near_.end());
       for (std::size_t j : near_) {
-        entry e{pair_key(i, j), image_shift(position_[i], position_[j]), {}, 0, vec::Zero(),
-                vec::Zero()};
+        entry e{pair_key(i, j), image_shift(position_[i], position_[j]), {}, 0, false,
+                vec::Zero(), vec::Zero()};
         while (cursor < previous_.size() && previous_[cursor].key < e.key) ++cursor;
         if (cursor < previous_.size() && previous_[cursor].key == e.key)
           e.history = previous_[cursor].history;  // the pair stays listed: keep its history
@@ -369,13 +374,15 @@ class simulation {
     for (entry& e : pairs_) interact(e);
   }
 
-  /// Evaluates one listed pair with its history (the kernel resets it when δ ≤ 0).
+  /// Evaluates one listed pair with its history (the kernel resets it where the law is not
+  /// engaged).
   void interact(entry& e) {
     const std::size_t i = first_of(e.key), j = second_of(e.key);
     const vec xj = position_[j] + e.shift;
     const auto g = cohesive::make_geometry<double, Dim>(position_[i], xj, velocity_[i], velocity_[j],
                                                         spin_[i], spin_[j], radius_[i], radius_[j],
                                                         mass_[i], mass_[j]);
+    e.acting = cohesive::engaged(contact_.normal(), g.overlap, e.history.normal());
     cohesive::contact_result<double, Dim> r;
     if (s_.energy_ledger) {
       cohesive::power_breakdown<double> power;
@@ -387,7 +394,7 @@ class simulation {
     e.overlap = g.overlap;
     e.force = r.force;
     e.branch = position_[i] - xj;
-    if (!(g.overlap > 0)) return;
+    if (!e.acting) return;
     ++touching_;
     force_[i] += r.force;
     force_[j] -= r.force;

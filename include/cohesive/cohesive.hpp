@@ -15,6 +15,8 @@
 #include "geometry.hpp"
 #include "jkr_hooke.hpp"
 #include "material.hpp"
+#include "normal_law.hpp"
+#include "pairs.hpp"
 #include "math.hpp"
 #include "rheology.hpp"
 #include "rolling.hpp"

@@ -8,8 +8,8 @@
 //      torque −a_i n × F_t on i and −a_j n × F_t on j;
 //   3. the rolling part: torque R_eff n × F_r on i and its opposite on j (no force);
 //   4. the twisting part (3D): torque M n on i and −M n on j.
-// The force on j is the opposite of the force on i. δ ≤ 0 returns zeros and resets every part's
-// history. Parts that are `none` cost no bytes in `history_type` (empty-base optimisation: each
+// The force on j is the opposite of the force on i. Where the normal law is not engaged
+// (normal_law.hpp: δ ≤ 0 for the paper's laws) it returns zeros and resets every part's history. Parts that are `none` cost no bytes in `history_type` (empty-base optimisation: each
 // part's history is a distinct base, empty ones take no room) and no instructions.
 // `evaluate(g, dt, h, power)` also fills the power dissipated by each mechanism this step; the
 // overload without it computes none of that.
@@ -20,6 +20,7 @@
 #include "config.hpp"
 #include "geometry.hpp"
 #include "math.hpp"
+#include "normal_law.hpp"
 
 namespace cohesive {
 
@@ -152,9 +153,12 @@ class contact {
     contact_result<S, Dim> r{vector_t<S, Dim>::Zero(), detail::zero_angular<S, Dim>(),
                              detail::zero_angular<S, Dim>(), S(0)};
     if constexpr (Power) *power = power_breakdown<S>{};
-    if (!(g.overlap > S(0))) {
-      // The contact breaks: the springs' energy goes with the history, counted as dissipated
-      // in this step so that Σ power dt balances the energy lost over a collision.
+    typename Normal::history_type normal_scratch{};
+    typename Normal::history_type& hn = h.history_type::normal_slot::ref(normal_scratch);
+    if (!engaged(normal_, g.overlap, hn)) {
+      // The contact breaks (or never formed): the springs' energy goes with the history,
+      // counted as dissipated in this step so that Σ power dt balances the energy lost over a
+      // collision.
       if constexpr (Power) {
         if (dt > S(0)) release_springs(h, S(1) / dt, *power);
       }
@@ -162,8 +166,6 @@ class contact {
       return r;
     }
     // 1. normal
-    typename Normal::history_type normal_scratch{};
-    typename Normal::history_type& hn = h.history_type::normal_slot::ref(normal_scratch);
     if constexpr (Power && detail::has_hysteresis_power<Normal>::value)
       power->hysteresis = normal_.hysteresis_power(g.overlap, g.overlap_rate, hn);
     const normal_force_parts<S> n =
@@ -179,15 +181,8 @@ class contact {
       const vector_t<S, Dim> ft = tangential_.template force<Power>(
           g, dt, n.elastic, adhesion, h.history_type::tangential_slot::ref(scratch), p);
       r.force += ft;
-      if constexpr (Dim == 3) {
-        const vector_t<S, 3> nxf = detail::cross(g.normal, ft);
-        r.torque_i -= g.arm_i * nxf;
-        r.torque_j -= g.arm_j * nxf;
-      } else {
-        const S nxf = detail::cross(g.normal, ft);
-        r.torque_i -= g.arm_i * nxf;
-        r.torque_j -= g.arm_j * nxf;
-      }
+      detail::add_lever_torques<Dim>(g.normal.data(), ft.data(), g.arm_i, g.arm_j,
+                                     angular_data(r.torque_i), angular_data(r.torque_j));
     }
     // 3. rolling
     if constexpr (!detail::is_none<Rolling>) {
@@ -209,6 +204,12 @@ class contact {
       r.torque_j -= m * g.normal;
     }
     return r;
+  }
+
+  template <class Angular>
+  static COHESIVE_HD scalar_type* angular_data(Angular& a) noexcept {
+    if constexpr (std::is_same<Angular, scalar_type>::value) return &a;
+    else return a.data();
   }
 
   COHESIVE_HD void release_springs(history_type& h, scalar_type per_time,

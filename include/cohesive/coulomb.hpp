@@ -23,16 +23,17 @@ enum class coulomb_limit { thornton, repulsive, net };
 
 namespace detail {
 
-template <class Scalar>
-COHESIVE_HD COHESIVE_INLINE Scalar critical_normal_force(coulomb_limit rule, Scalar elastic,
-                                                Scalar adhesion) noexcept {
+/// F_n,crit of the rule above; V is the scalar or a lane type (detail/lanes.hpp).
+template <class V>
+COHESIVE_HD COHESIVE_INLINE V critical_normal_force(coulomb_limit rule, const V& elastic,
+                                                    const V& adhesion) noexcept {
   using std::fabs;
   switch (rule) {
-    case coulomb_limit::repulsive: return max(elastic + adhesion, Scalar(0));
-    case coulomb_limit::net: return max(elastic, Scalar(0));
+    case coulomb_limit::repulsive: return max(elastic + adhesion, V(0));
+    case coulomb_limit::net: return max(elastic, V(0));
     case coulomb_limit::thornton: break;
   }
-  return fabs(elastic + Scalar(2) * adhesion);
+  return fabs(elastic + V(2) * adhesion);
 }
 
 /// v with its component along the unit normal n removed, rescaled to keep |v| (LAMMPS

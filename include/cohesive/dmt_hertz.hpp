@@ -34,6 +34,7 @@
 #include "errors.hpp"
 #include "material.hpp"
 #include "math.hpp"
+#include "normal_law.hpp"
 
 namespace cohesive {
 
@@ -100,42 +101,64 @@ class dmt_hertz {
   }
 
   // ---- kernels -------------------------------------------------------------------------
+  // Written once, on a value type V: the scalar here, detail::lanes<Scalar> in the batch
+  // drivers (detail/lanes.hpp). The scalar overloads below are the contract's signatures.
 
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& /*h*/) const noexcept {
-    return force(overlap, overlap_rate, effective_mass);
-  }
+  /// The history on a value type: stateless, so the empty history for every V.
+  template <class V>
+  using history_of = history_type;
 
   /// N = sqrt(δ) (k_n δ + m_eff γ_n δ̇) − N_c (SI Eq. 1, one square root); 0 for δ ≤ 0.
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate,
-                           Scalar effective_mass) const noexcept {
-    if (!(overlap > Scalar(0))) return Scalar(0);
-    using std::sqrt;
-    const Scalar s = sqrt(overlap);
-    return s * (p_.stiffness * overlap + effective_mass * p_.damping * overlap_rate) - p_.adhesion;
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
+                                      const V& effective_mass, history_type& /*h*/) const noexcept {
+    return detail::when(V(0) < overlap, [&] {
+      using std::sqrt;
+      const V s = sqrt(overlap);
+      return s * (V(p_.stiffness) * overlap + effective_mass * V(p_.damping) * overlap_rate) -
+             V(p_.adhesion);
+    });
   }
 
   /// The same force split into elastic and viscous parts (all zero for δ ≤ 0): total = elastic +
-  /// damping exactly, and total = force() to rounding wherever both parts are representable
-  /// (the partial products are force()'s: s (k_n δ) and s ((m_eff γ_n) δ̇)).
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
-                                                     Scalar effective_mass,
-                                                     history_type& /*h*/) const noexcept {
-    if (!(overlap > Scalar(0))) return {Scalar(0), Scalar(0), Scalar(0)};
-    using std::sqrt;
-    const Scalar s = sqrt(overlap);
-    // The same groupings as force(): s (k δ) and s ((m_eff γ_n) δ̇), so that a partial product
-    // that overflows here overflows there too.
-    const Scalar el = s * (p_.stiffness * overlap) - p_.adhesion;
-    const Scalar damp = s * (effective_mass * p_.damping * overlap_rate);
-    return {el + damp, el, damp};
+  /// damping exactly, and total = force() to rounding wherever both parts are representable.
+  /// The partial products are force()'s, s (k_n δ) and s ((m_eff γ_n) δ̇), so that one that
+  /// overflows here overflows there too.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(const V& overlap,
+                                                                const V& overlap_rate,
+                                                                const V& effective_mass,
+                                                                history_type& /*h*/) const noexcept {
+    return detail::when(V(0) < overlap, [&] {
+      using std::sqrt;
+      const V s = sqrt(overlap);
+      const V el = s * (V(p_.stiffness) * overlap) - V(p_.adhesion);
+      const V damp = s * (effective_mass * V(p_.damping) * overlap_rate);
+      return normal_force_parts<V>{el + damp, el, damp};
+    });
   }
 
-  /// N_el = k_n δ^{3/2} − N_c; 0 for δ ≤ 0.
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+                           history_type& h) const noexcept {
+    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
+  }
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate,
+                           Scalar effective_mass) const noexcept {
+    history_type h;
+    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
+  }
+  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
+                                                     Scalar effective_mass,
+                                                     history_type& h) const noexcept {
+    return force_parts<Scalar>(overlap, overlap_rate, effective_mass, h);
+  }
+
+  /// N_el = k_n δ^{3/2} − N_c (SI Eq. 1); 0 for δ ≤ 0.
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {
-    if (!(overlap > Scalar(0))) return Scalar(0);
-    using std::sqrt;
-    return p_.stiffness * overlap * sqrt(overlap) - p_.adhesion;
+    return detail::when(Scalar(0) < overlap, [&] {
+      using std::sqrt;
+      return p_.stiffness * overlap * sqrt(overlap) - p_.adhesion;
+    });
   }
 
   // ---- parameters ----------------------------------------------------------------------

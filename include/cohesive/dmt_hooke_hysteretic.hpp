@@ -32,11 +32,20 @@
 #include "errors.hpp"
 #include "material.hpp"
 #include "math.hpp"
+#include "normal_law.hpp"
 
 namespace cohesive {
 
 /// Which of the three lines of SI 2 the elastic force lies on.
 enum class hysteretic_branch { loading, unloading, adhesive };
+
+/// The hysteretic law's per-contact state on a value type V (the scalar, or lanes in the batch
+/// drivers): δ_0, the overlap where the present unloading/reloading line crosses zero force.
+/// `{}` is a fresh contact (δ_0 = 0).
+template <class V>
+struct hysteretic_history {
+  V unloading_offset = V(0);
+};
 
 template <class Scalar = double>
 class dmt_hooke_hysteretic {
@@ -51,11 +60,10 @@ class dmt_hooke_hysteretic {
   };
   using params_type = params;
 
-  /// Per-contact state, owned by the caller: δ_0, the overlap where the present
-  /// unloading/reloading line crosses zero force. `{}` is a fresh contact (δ_0 = 0).
-  struct history_type {
-    Scalar unloading_offset = Scalar(0);
-  };
+  /// Per-contact state, owned by the caller (hysteretic_history): δ_0. `{}` is a fresh contact.
+  using history_type = hysteretic_history<Scalar>;
+  template <class V>
+  using history_of = hysteretic_history<V>;
 
   static parameter_check check(const params& p) noexcept {
     return detail::first_violation(
@@ -115,26 +123,45 @@ class dmt_hooke_hysteretic {
 
   // ---- kernels -------------------------------------------------------------------------
 
+  // Kernels written once, on a value type V: the scalar here, detail::lanes<Scalar> in the
+  // batch drivers (detail/lanes.hpp). The scalar overloads are the contract's signatures.
+
   /// Normal force, updating the branch history; δ ≤ 0 (or NaN) returns 0 and resets `h`.
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& h) const noexcept {
-    // Branch-free (selects, detail::select): the line is computed for every δ and discarded
-    // out of contact, so that a loop over contacts has no data-dependent jump and vectorises.
-    const bool contact = overlap > Scalar(0);
-    const Scalar n = update(overlap, h) + effective_mass * p_.damping * overlap_rate;
-    h.unloading_offset = detail::select(contact, h.unloading_offset, Scalar(0));
-    return detail::select(contact, n, Scalar(0));
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
+                                      const V& effective_mass,
+                                      hysteretic_history<V>& h) const noexcept {
+    const auto contact = V(0) < overlap;
+    const V n = detail::when(contact, [&] {
+      return update(overlap, h) + damping_kernel(overlap_rate, effective_mass);
+    });
+    h.unloading_offset = detail::when(contact, [&] { return h.unloading_offset; });
+    return n;
   }
 
   /// The same force split into elastic and viscous parts, updating `h` likewise.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(
+      const V& overlap, const V& overlap_rate, const V& effective_mass,
+      hysteretic_history<V>& h) const noexcept {
+    const auto contact = V(0) < overlap;
+    const normal_force_parts<V> n = detail::when(contact, [&] {
+      const V el = update(overlap, h);
+      const V damp = damping_kernel(overlap_rate, effective_mass);
+      return normal_force_parts<V>{el + damp, el, damp};
+    });
+    h.unloading_offset = detail::when(contact, [&] { return h.unloading_offset; });
+    return n;
+  }
+
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+                           history_type& h) const noexcept {
+    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
+  }
   COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
                                                      Scalar effective_mass,
                                                      history_type& h) const noexcept {
-    const bool contact = overlap > Scalar(0);  // branch-free, as force()
-    const Scalar el = detail::select(contact, update(overlap, h), Scalar(0));
-    const Scalar damp = detail::select(contact, effective_mass * p_.damping * overlap_rate, Scalar(0));
-    h.unloading_offset = detail::select(contact, h.unloading_offset, Scalar(0));
-    return {el + damp, el, damp};
+    return force_parts<Scalar>(overlap, overlap_rate, effective_mass, h);
   }
 
   /// Power dissipated by the hysteresis at (δ, δ̇) with the history before the update: moving
@@ -150,9 +177,8 @@ class dmt_hooke_hysteretic {
   /// N_el = clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ), without touching the history (the
   /// kernel's value bit for bit: the same line choice).
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
-    if (!(overlap > Scalar(0))) return Scalar(0);
     history_type copy = h;
-    return update(overlap, copy);
+    return detail::when(Scalar(0) < overlap, [&] { return update(overlap, copy); });
   }
 
   /// The line the elastic force lies on at δ with history h (before any update).
@@ -291,35 +317,52 @@ class dmt_hooke_hysteretic {
   //   k'_n (δ − δ_0) ≤ k_n δ − N_c  → adhesive line, δ_0 ← (1 − k_n/k'_n) δ + N_c/k'_n
   //   otherwise                      → unloading line, δ_0 unchanged
   // so N_el is clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ) exactly, always inside the band, and
-  // δ_0 never moves on the unloading line. (Choosing on δ_0 instead, δ_0 ← clamp(δ_0, (1 −
-  // k_n/k'_n) δ, …), is the same in exact arithmetic but at a rounding tie moves δ_0 on the
-  // unloading line or puts N_el an ulp outside the band: fuzz_normal_laws found both.) The two
-  // selects are detail::select (math.hpp): GCC 12 compiles a ternary here to a jump, which the
-  // data-dependent line choice mispredicts. Requires δ > 0; a NaN δ_0 stays NaN and gives a NaN
-  // force.
+  // δ_0 never moves on the unloading line.
+  //
+  // Choosing on δ_0 instead, δ_0 ← clamp(δ_0, (1 − k_n/k'_n) δ, …), is the same in exact
+  // arithmetic, but at a rounding tie it moves δ_0 on the unloading line or puts N_el an ulp
+  // outside the band.
+  //
+  // The scalar code branches: a contact stays on one line for many steps, so the branches are
+  // predicted. Lanes choose their lines independently, with selects. Both give the same force
+  // and δ_0 (tests/unit/test_dmt_hooke_hysteretic.cpp). Requires δ > 0; a NaN δ_0 fails both
+  // comparisons, stays NaN and gives a NaN force.
   struct line_choice {
     bool loading, adhesive;
   };
   COHESIVE_HD line_choice choose_line(Scalar loading, Scalar unloading) const noexcept {
-    // Both comparisons evaluated, combined with & rather than && (no short-circuit branch: the
-    // choice depends on the data, and a branch on it is mispredicted; with selects, update()
-    // compiles branch-free).
     const bool on_loading = unloading >= loading;
-    const bool below_adhesive = unloading <= loading - p_.adhesion;
-    return {on_loading, static_cast<bool>(!on_loading & below_adhesive)};
+    return {on_loading, !on_loading && unloading <= loading - p_.adhesion};
   }
-  COHESIVE_HD Scalar update(Scalar overlap, history_type& h) const noexcept {
-    const Scalar loading = p_.loading_stiffness * overlap;     // k_n δ
-    const Scalar adhesive = loading - p_.adhesion;             // k_n δ − N_c
-    const Scalar unloading = p_.unloading_stiffness * (overlap - h.unloading_offset);
-    const Scalar on_line = offset_slope_ * overlap;            // δ_0 of the line through k_n δ
-    const line_choice c = choose_line(loading, unloading);
-    // Two selects (c.adhesive implies !c.loading, so the inner one may test the comparison
-    // alone): δ_0 moves onto the loading or the adhesive line, or stays.
-    const Scalar shifted = on_line + offset_shift_;
-    const Scalar adhesive_offset = detail::select(c.adhesive, shifted, h.unloading_offset);
-    h.unloading_offset = detail::select(c.loading, on_line, adhesive_offset);
-    return detail::clamp(unloading, adhesive, loading);
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V update(const V& overlap, hysteretic_history<V>& h) const noexcept {
+    const V loading = V(p_.loading_stiffness) * overlap;  // k_n δ
+    const V adhesive = loading - V(p_.adhesion);          // k_n δ − N_c
+    const V unloading = V(p_.unloading_stiffness) * (overlap - h.unloading_offset);
+    const V on_line = V(offset_slope_) * overlap;         // δ_0 of the line through k_n δ
+    if constexpr (detail::is_lanes<V>::value) {
+      const auto on_loading = loading <= unloading;
+      const auto on_adhesive = (!on_loading) & (unloading <= adhesive);
+      h.unloading_offset = select(on_loading, on_line,
+                                  select(on_adhesive, on_line + V(offset_shift_), h.unloading_offset));
+      return min(max(unloading, adhesive), loading);
+    } else {
+      if (unloading >= loading) {
+        h.unloading_offset = on_line;
+        return loading;
+      }
+      if (unloading <= adhesive) {
+        h.unloading_offset = on_line + offset_shift_;
+        return adhesive;
+      }
+      return unloading;
+    }
+  }
+  // The dashpot m_eff γ_n δ̇ (SI 2), as (m_eff γ_n) δ̇.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V damping_kernel(const V& overlap_rate,
+                                               const V& effective_mass) const noexcept {
+    return effective_mass * V(p_.damping) * overlap_rate;
   }
 
   params p_;

@@ -25,6 +25,7 @@
 
 #include "config.hpp"
 #include "math.hpp"
+#include "normal_law.hpp"
 
 namespace cohesive {
 
@@ -53,22 +54,64 @@ template <class Scalar>
 COHESIVE_HD inline Scalar cross(const vector_t<Scalar, 2>& a, const vector_t<Scalar, 2>& b) noexcept {
   return a.x() * b.y() - a.y() * b.x();
 }
+}  // namespace detail
+
+/// The zero angular velocity or torque: the zero 3-vector in 3D, 0 in 2D.
 template <class Scalar, int Dim>
 COHESIVE_HD inline angular_t<Scalar, Dim> zero_angular() noexcept {
   if constexpr (Dim == 3) return vector_t<Scalar, 3>::Zero();
   else return Scalar(0);
 }
-/// 1/(1/a + 1/b) for a, b > 0, with one division: lo·(hi/(lo + hi)), lo the smaller
+
+namespace detail {
+
+using cohesive::zero_angular;
+
+/// The torques of a force F on i applied at the contact point (contact.hpp, step 2):
+/// −a_i n × F added to torque_i and −a_j n × F to torque_j (3 components in 3D, 1 in 2D).
+/// V is the scalar or a lane type.
+template <int Dim, class V>
+COHESIVE_HD COHESIVE_INLINE void add_lever_torques(const V* n, const V* f, const V& arm_i,
+                                                   const V& arm_j, V* torque_i,
+                                                   V* torque_j) noexcept {
+  if constexpr (Dim == 3) {
+    const V nxf[3] = {n[1] * f[2] - n[2] * f[1], n[2] * f[0] - n[0] * f[2],
+                      n[0] * f[1] - n[1] * f[0]};
+    for (int q = 0; q < 3; ++q) {
+      torque_i[q] = torque_i[q] - arm_i * nxf[q];
+      torque_j[q] = torque_j[q] - arm_j * nxf[q];
+    }
+  } else {
+    const V nxf = n[0] * f[1] - n[1] * f[0];
+    torque_i[0] = torque_i[0] - arm_i * nxf;
+    torque_j[0] = torque_j[0] - arm_j * nxf;
+  }
+}
+/// Dim == 3 ? 3 : 1: the components of an angular velocity or a torque.
+template <int Dim>
+constexpr int angular_components = Dim == 3 ? 3 : 1;
+
+/// 1/(1/a + 1/b) for finite a, b > 0, with one division: lo·(hi/(lo + hi)), lo the smaller
 /// (symmetric in a and b bit for bit; hi/(lo + hi) ≤ 1: nothing overflows unless lo + hi does).
-/// An infinite b (or a) gives the other one; a NaN gives NaN.
+/// V is the scalar or a lane type.
+template <class V>
+COHESIVE_HD COHESIVE_INLINE V harmonic_finite(const V& a, const V& b) noexcept {
+  const auto a_smaller = a < b;
+  const V lo = choose(a_smaller, a, b), hi = choose(a_smaller, b, a);
+  return lo * (hi / (lo + hi));  // NaN if a or b is NaN (lo + hi holds both)
+}
+
+/// Where x is +∞ (a positive number that x − x does not cancel).
+template <class V>
+COHESIVE_HD COHESIVE_INLINE auto positive_infinite(const V& x) noexcept {
+  return (V(0) < x) & !(x - x == V(0));
+}
+
+/// harmonic_finite, where an infinite b (or a) gives the other one (a wall, a frozen grain).
 template <class Scalar>
-COHESIVE_HD constexpr Scalar harmonic(Scalar a, Scalar b) noexcept {
-  const bool a_smaller = a < b;
-  const Scalar lo = a_smaller ? a : b, hi = a_smaller ? b : a;
-  const Scalar h = lo * (hi / (lo + hi));  // NaN if a or b is NaN (lo + hi holds both)
-  const bool a_infinite = a > Scalar(0) && !(a - a == Scalar(0));
-  const bool b_infinite = b > Scalar(0) && !(b - b == Scalar(0));
-  return b_infinite ? a : (a_infinite ? b : h);
+COHESIVE_HD COHESIVE_INLINE Scalar harmonic(Scalar a, Scalar b) noexcept {
+  const Scalar h = harmonic_finite(a, b);
+  return positive_infinite(b) ? a : (positive_infinite(a) ? b : h);
 }
 
 }  // namespace detail
@@ -94,32 +137,133 @@ struct contact_geometry {
 
 namespace detail {
 
+/// contact_geometry on a value type V (the scalar, or lanes in the batch drivers), vectors as
+/// component arrays.
+template <class V, int Dim>
+struct geometry_arrays {
+  static constexpr int A = angular_components<Dim>;
+  V normal[Dim];
+  V overlap, overlap_rate;
+  V tangential_velocity[Dim];
+  V relative_rotation[A];
+  V arm_i, arm_j, effective_radius, effective_mass;
+};
+
+/// The scalar arrays as a contact_geometry.
+template <class Scalar, int Dim>
+COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> to_geometry(
+    const geometry_arrays<Scalar, Dim>& a) noexcept {
+  contact_geometry<Scalar, Dim> g;
+  for (int q = 0; q < Dim; ++q) {
+    g.normal[q] = a.normal[q];
+    g.tangential_velocity[q] = a.tangential_velocity[q];
+  }
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) g.relative_rotation[q] = a.relative_rotation[q];
+  } else {
+    g.relative_rotation = a.relative_rotation[0];
+  }
+  g.overlap = a.overlap;
+  g.overlap_rate = a.overlap_rate;
+  g.arm_i = a.arm_i;
+  g.arm_j = a.arm_j;
+  g.effective_radius = a.effective_radius;
+  g.effective_mass = a.effective_mass;
+  return g;
+}
+
+/// The geometry from the differences d = x_i − x_j and Δv = v_i − v_j, on V (see the header
+/// comment for the formulas). The common path: tiny < |d|² < huge, and finite masses. For a
+/// scalar, the rest is handled in place (|d| by stable_norm, n = e_x at coincident centres, an
+/// infinite mass by the wall limit); lanes off the common path are returned as a mask, for the
+/// caller to take through the scalar code.
+template <int Dim, class V>
+COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(
+    const V (&d)[Dim], const V (&dv)[Dim], const V (&w_i)[angular_components<Dim>],
+    const V (&w_j)[angular_components<Dim>], const V& radius_i, const V& radius_j,
+    const V& mass_i, const V& mass_j, geometry_arrays<V, Dim>& g) noexcept {
+  using S = typename scalar_of<V>::type;
+  using vector = vector_t<S, Dim>;
+  using std::sqrt;
+  constexpr int A = angular_components<Dim>;
+  V sum = d[0] * d[0];
+  for (int q = 1; q < Dim; ++q) sum = sum + d[q] * d[q];
+  const mask_of<V> in_range =
+      (V(square_range<S>::tiny()) < sum) & (sum < V(square_range<S>::huge()));
+  V r = sqrt(sum);
+  const V inverse = V(1) / r;  // one division for all components
+  for (int q = 0; q < Dim; ++q) g.normal[q] = d[q] * inverse;
+  mask_of<V> rare = (!in_range) | positive_infinite(mass_i) | positive_infinite(mass_j);
+  if constexpr (!is_lanes<V>::value) {
+    if (!in_range) {  // |d|² under- or overflowed: the scaled norm (math.hpp)
+      const Eigen::Map<const vector> dm(d);
+      r = stable_norm_scaled(vector(dm), sum);
+      if (r > square_range<S>::tiny()) {
+        for (int q = 0; q < Dim; ++q) g.normal[q] = d[q] * (S(1) / r);
+      } else {
+        const vector n = r > S(0) ? vector(dm / r) : vector(vector::UnitX());
+        for (int q = 0; q < Dim; ++q) g.normal[q] = n[q];
+      }
+    }
+    rare = false;
+  }
+  g.overlap = radius_i + radius_j - r;
+  g.arm_i = radius_i - g.overlap / V(2);
+  g.arm_j = radius_j - g.overlap / V(2);
+  // v_c = Δv − (a_i ω_i + a_j ω_j) × n;  δ̇ = −v_c·n;  v_t = v_c − (v_c·n) n
+  V vc[Dim];
+  if constexpr (Dim == 3) {
+    V w[3];
+    for (int q = 0; q < 3; ++q) w[q] = g.arm_i * w_i[q] + g.arm_j * w_j[q];
+    const V n0 = g.normal[0], n1 = g.normal[1], n2 = g.normal[2];
+    vc[0] = dv[0] - (w[1] * n2 - w[2] * n1);
+    vc[1] = dv[1] - (w[2] * n0 - w[0] * n2);
+    vc[2] = dv[2] - (w[0] * n1 - w[1] * n0);
+  } else {
+    const V w = g.arm_i * w_i[0] + g.arm_j * w_j[0];
+    vc[0] = dv[0] - -(w * g.normal[1]);
+    vc[1] = dv[1] - w * g.normal[0];
+  }
+  V vn = vc[0] * g.normal[0];
+  for (int q = 1; q < Dim; ++q) vn = vn + vc[q] * g.normal[q];
+  g.overlap_rate = -vn;
+  for (int q = 0; q < Dim; ++q) g.tangential_velocity[q] = vc[q] - vn * g.normal[q];
+  for (int q = 0; q < A; ++q) g.relative_rotation[q] = w_i[q] - w_j[q];
+  if constexpr (is_lanes<V>::value) {
+    g.effective_radius = harmonic_finite(radius_i, radius_j);
+    g.effective_mass = harmonic_finite(mass_i, mass_j);
+  } else {
+    g.effective_radius = harmonic(radius_i, radius_j);
+    g.effective_mass = harmonic(mass_i, mass_j);
+  }
+  return rare;
+}
+
 /// make_geometry from the differences d = x_i − x_j and Δv = v_i − v_j (its first two
-/// operations; what a host or batch.hpp that gathers differences passes): the same result bit
-/// for bit.
+/// operations; what a host that gathers differences passes): the same result bit for bit.
 template <class Scalar, int Dim>
 COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> geometry_from_differences(
     const vector_t<Scalar, Dim>& d, const vector_t<Scalar, Dim>& dv,
     const angular_t<Scalar, Dim>& w_i, const angular_t<Scalar, Dim>& w_j, Scalar radius_i,
     Scalar radius_j, Scalar mass_i, Scalar mass_j) noexcept {
-  using vector = vector_t<Scalar, Dim>;
-  contact_geometry<Scalar, Dim> g;
-  const Scalar r = detail::stable_norm(d);  // |d| without overflow of |d|² (math.hpp)
-  // One division for all components (for tiny r, where 1/r could overflow, d/r).
-  if (r > detail::square_range<Scalar>::tiny()) g.normal = d * (Scalar(1) / r);
-  else g.normal = r > Scalar(0) ? vector(d / r) : vector(vector::UnitX());
-  g.overlap = radius_i + radius_j - r;
-  g.arm_i = radius_i - g.overlap / Scalar(2);
-  g.arm_j = radius_j - g.overlap / Scalar(2);
-  const angular_t<Scalar, Dim> w_arm = g.arm_i * w_i + g.arm_j * w_j;
-  const vector vc = dv - detail::cross(w_arm, g.normal);
-  const Scalar vn = vc.dot(g.normal);
-  g.overlap_rate = -vn;
-  g.tangential_velocity = vc - vn * g.normal;
-  g.relative_rotation = w_i - w_j;
-  g.effective_radius = detail::harmonic(radius_i, radius_j);
-  g.effective_mass = detail::harmonic(mass_i, mass_j);
-  return g;
+  constexpr int A = angular_components<Dim>;
+  Scalar da[Dim], dva[Dim], wi[A], wj[A];
+  for (int q = 0; q < Dim; ++q) {
+    da[q] = d[q];
+    dva[q] = dv[q];
+  }
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) {
+      wi[q] = w_i[q];
+      wj[q] = w_j[q];
+    }
+  } else {
+    wi[0] = w_i;
+    wj[0] = w_j;
+  }
+  geometry_arrays<Scalar, Dim> a;
+  (void)geometry_kernel<Dim>(da, dva, wi, wj, radius_i, radius_j, mass_i, mass_j, a);
+  return to_geometry(a);
 }
 
 }  // namespace detail

@@ -31,6 +31,7 @@
 #include "errors.hpp"
 #include "material.hpp"
 #include "math.hpp"
+#include "normal_law.hpp"
 
 namespace cohesive {
 
@@ -98,38 +99,54 @@ class jkr_hooke {
   }
 
   // ---- kernels -------------------------------------------------------------------------
+  // Written once, on a value type V: the scalar here, detail::lanes<Scalar> in the batch
+  // drivers (detail/lanes.hpp). The scalar overloads below are the contract's signatures.
+
+  /// The history on a value type: stateless, so the empty history for every V.
+  template <class V>
+  using history_of = history_type;
 
   /// Normal force N(δ, δ̇) > 0 repulsive; 0 for δ ≤ 0 (or NaN δ). `h` is unused (stateless).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
+                                      const V& effective_mass, history_type& /*h*/) const noexcept {
+    return detail::when(V(0) < overlap, [&] {
+      return elastic_kernel(overlap) + damping_kernel(overlap_rate, effective_mass);
+    });
+  }
+  /// The same force split into elastic and viscous parts (all zero for δ ≤ 0).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(const V& overlap,
+                                                                const V& overlap_rate,
+                                                                const V& effective_mass,
+                                                                history_type& /*h*/) const noexcept {
+    return detail::when(V(0) < overlap, [&] {
+      const V el = elastic_kernel(overlap);
+      const V damp = damping_kernel(overlap_rate, effective_mass);
+      return normal_force_parts<V>{el + damp, el, damp};
+    });
+  }
+
   COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& /*h*/) const noexcept {
-    return force(overlap, overlap_rate, effective_mass);
+                           history_type& h) const noexcept {
+    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
   }
   COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate,
                            Scalar effective_mass) const noexcept {
-    if (!(overlap > Scalar(0))) return Scalar(0);
-    return elastic_force(overlap) + effective_mass * p_.damping * overlap_rate;
+    history_type h;
+    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
   }
-
-  /// The same force split into elastic and viscous parts (all zero for δ ≤ 0).
   COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
                                                      Scalar effective_mass,
-                                                     history_type& /*h*/) const noexcept {
-    if (!(overlap > Scalar(0))) return {Scalar(0), Scalar(0), Scalar(0)};
-    const Scalar el = elastic_force(overlap);
-    const Scalar damp = effective_mass * p_.damping * overlap_rate;
-    return {el + damp, el, damp};
+                                                     history_type& h) const noexcept {
+    return force_parts<Scalar>(overlap, overlap_rate, effective_mass, h);
   }
 
   /// N_el(δ) = sqrt(δ) (k_n sqrt(δ) − sqrt(4 N_c k_n)), the factored form of k_n δ − sqrt(4 N_c
-  /// k_n δ) (one square root, no overflow of the product), evaluated as 2 s (½ k_n s − r) with
-  /// s = sqrt(δ), r = sqrt(N_c k_n): the factors 2 and ½ are exact, so this is bit for bit
-  /// s (k_n s − 2 r) wherever 2 r is representable, and finite (≥ −N_c to rounding) where it is
-  /// not. 0 for δ ≤ 0 or NaN; +inf where k_n δ overflows (δ = +inf included).
+  /// k_n δ) (one square root, no overflow of the product). 0 for δ ≤ 0 or NaN; +inf where k_n δ
+  /// overflows (δ = +inf included).
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {
-    if (!(overlap > Scalar(0))) return Scalar(0);
-    using std::sqrt;
-    const Scalar s = sqrt(overlap);
-    return Scalar(2) * (s * ((p_.stiffness * s) / Scalar(2) - half_root_));
+    return detail::when(Scalar(0) < overlap, [&] { return elastic_kernel(overlap); });
   }
 
   // ---- parameters ----------------------------------------------------------------------
@@ -237,6 +254,22 @@ class jkr_hooke {
   }
 
  private:
+  // N_el = 2 s (½ k_n s − r), s = sqrt(δ), r = sqrt(N_c k_n): the factors 2 and ½ are exact,
+  // so this is bit for bit s (k_n s − 2 r) wherever 2 r is representable, and finite (≥ −N_c
+  // to rounding) where it is not. Requires δ > 0 (or a lane masked by the caller).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V elastic_kernel(const V& overlap) const noexcept {
+    using std::sqrt;
+    const V s = sqrt(overlap);
+    return V(2) * (s * ((V(p_.stiffness) * s) / V(2) - V(half_root_)));
+  }
+  // The dashpot m_eff γ_n δ̇ (main text), as (m_eff γ_n) δ̇.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V damping_kernel(const V& overlap_rate,
+                                               const V& effective_mass) const noexcept {
+    return effective_mass * V(p_.damping) * overlap_rate;
+  }
+
   params p_;
   Scalar half_root_;  // r = sqrt(N_c) sqrt(k_n) = ½ sqrt(4 N_c k_n), always finite
 };

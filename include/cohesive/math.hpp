@@ -15,14 +15,6 @@
 
 namespace cohesive {
 
-/// A normal force split into its parts (all positive = repulsive): total = elastic + damping.
-template <class Scalar>
-struct normal_force_parts {
-  Scalar total;    ///< N, what `force` returns
-  Scalar elastic;  ///< N_el, the rate-independent part (what Coulomb limits are built on)
-  Scalar damping;  ///< the viscous part; damping · δ̇ is the power it dissipates
-};
-
 namespace detail {
 
 template <class Scalar>
@@ -57,6 +49,13 @@ COHESIVE_HD inline Scalar select(bool c, Scalar a, Scalar b) noexcept {
     return c ? a : b;
   }
 #endif
+}
+
+/// c ? a : b, as a ternary (branch-free where the compiler sees a min or max). The lane type
+/// of detail/lanes.hpp has its own, a select.
+template <class Scalar>
+COHESIVE_HD constexpr Scalar choose(bool c, Scalar a, Scalar b) noexcept {
+  return c ? a : b;
 }
 
 /// x limited to [lo, hi]; the caller guarantees lo <= hi.

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "coulomb.hpp"
+#include "detail/spring_slider.hpp"
 #include "errors.hpp"
 #include "geometry.hpp"
 
@@ -65,36 +66,29 @@ class rolling_sds {
   template <bool Power = false>
   COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
                            Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
-    Eigen::Map<vector> psi(h.displacement);
     const vector v_roll = g.effective_radius * detail::cross(g.relative_rotation, g.normal);
     Scalar energy_before = Scalar(0);
-    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, psi);
-    psi = detail::rotate_into_plane(vector(psi), g.normal);
-    psi += v_roll * dt;
-    const vector f_damp = -p_.damping * v_roll;
-    vector f = -p_.stiffness * psi + f_damp;
+    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.displacement));
+    Scalar n[Dim], v[Dim], f[Dim];
+    for (int k = 0; k < Dim; ++k) {
+      n[k] = g.normal[k];
+      v[k] = v_roll[k];
+    }
     const Scalar f_max =
         p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
-    if (detail::coulomb_cap(f, f_max)) {  // |f| > f_max, also where |f|² under-/overflows
-      // The slider slips: the spring keeps at most what the slider transmits, and never more
-      // than its trial stretch (so it cannot store energy that no work put in).
-      const Scalar spring_force = p_.stiffness * detail::stable_norm(psi);
-      if (spring_force > f_max) {
-        if (spring_force - spring_force == Scalar(0)) psi *= f_max / spring_force;
-        else detail::coulomb_cap(psi, f_max / p_.stiffness);  // k|s| overflowed: |s| ← F_max/k
-      }
-    }
+    (void)detail::spring_slider_step<Dim>(p_.stiffness, p_.damping, n, v, dt, f_max,
+                                          h.displacement, f);
+    const vector force_r = Eigen::Map<const vector>(f);
     if constexpr (Power) {
-      const Scalar energy_after = detail::spring_energy(p_.stiffness, psi);
-      *power = -f.dot(v_roll) - (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
+      const Scalar energy_after = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.displacement));
+      *power = -force_r.dot(v_roll) - (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
     }
-    return f;
+    return force_r;
   }
 
   /// The torque on i of a rolling force F_r: R_eff n × F_r.
   COHESIVE_HD static angular torque(const contact_geometry<Scalar, Dim>& g, const vector& f) noexcept {
-    if constexpr (Dim == 3) return g.effective_radius * detail::cross(g.normal, f);
-    else return g.effective_radius * detail::cross(g.normal, f);
+    return g.effective_radius * detail::cross(g.normal, f);
   }
 
  private:

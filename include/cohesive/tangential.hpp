@@ -25,6 +25,7 @@
 #include <cmath>
 
 #include "coulomb.hpp"
+#include "detail/spring_slider.hpp"
 #include "errors.hpp"
 #include "geometry.hpp"
 
@@ -83,32 +84,43 @@ class cundall_strack {
   /// The tangential force on i; updates ξ. `power`, when asked for, receives the power
   /// dissipated this step: −F_t·v_t minus the rate of change of the spring energy ½ k_t |ξ|².
   template <bool Power = false>
-  COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
-                           Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
-    Eigen::Map<vector> xi(h.spring);
+  COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt,
+                                           Scalar elastic_normal, Scalar adhesion,
+                                           history_type& h, Scalar* power = nullptr) const noexcept {
     Scalar energy_before = Scalar(0);
-    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, xi);
-    xi = detail::rotate_into_plane(vector(xi), g.normal);
-    xi += g.tangential_velocity * dt;
-    const vector f_damp = -(g.effective_mass * p_.damping) * g.tangential_velocity;
-    vector f = -p_.stiffness * xi + f_damp;
-    const Scalar f_max =
-        p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
-    if (detail::coulomb_cap(f, f_max)) {  // |f| > f_max, also where |f|² under-/overflows
-      // The slider slips: the spring keeps at most what the slider transmits, and never more
-      // than its trial stretch (so it cannot store energy that no work put in).
-      const Scalar spring_force = p_.stiffness * detail::stable_norm(xi);
-      if (spring_force > f_max) {
-        if (spring_force - spring_force == Scalar(0)) xi *= f_max / spring_force;
-        else detail::coulomb_cap(xi, f_max / p_.stiffness);  // k|s| overflowed: |s| ← F_max/k
-      }
+    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.spring));
+    Scalar n[Dim], vt[Dim], f[Dim];
+    for (int k = 0; k < Dim; ++k) {
+      n[k] = g.normal[k];
+      vt[k] = g.tangential_velocity[k];
     }
+    (void)step(n, vt, g.effective_mass, dt, slider_limit(elastic_normal, adhesion), h.spring, f);
+    const vector force_on_i = Eigen::Map<const vector>(f);
     if constexpr (Power) {
-      const Scalar energy_after = detail::spring_energy(p_.stiffness, xi);
-      *power = -f.dot(g.tangential_velocity) -
+      const Scalar energy_after = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.spring));
+      *power = -force_on_i.dot(g.tangential_velocity) -
                (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
     }
-    return f;
+    return force_on_i;
+  }
+
+  /// μ F_n,crit, the slider's limit (coulomb.hpp).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V slider_limit(const V& elastic_normal, const V& adhesion) const noexcept {
+    return V(p_.friction) * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
+  }
+
+  /// Steps 1–4 on a value type V (the scalar, or lanes in the batch drivers), on component
+  /// arrays: the spring ξ in and out, the force F_t on i out (detail/spring_slider.hpp). Returns
+  /// the lanes that left the common path (never set for a scalar).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE detail::mask_of<V> step(const V (&normal)[Dim],
+                                                      const V (&tangential_velocity)[Dim],
+                                                      const V& effective_mass, const V& dt,
+                                                      const V& limit, V (&spring)[Dim],
+                                                      V (&force)[Dim]) const noexcept {
+    return detail::spring_slider_step<Dim>(V(p_.stiffness), effective_mass * V(p_.damping), normal,
+                                           tangential_velocity, dt, limit, spring, force);
   }
 
  private:

@@ -52,7 +52,7 @@ struct soa {
   }
   cohesive::batch_contact_history<S, Dim> history() {
     cohesive::batch_contact_history<S, Dim> h{};
-    h.unloading_offset = unloading_offset.data();
+    h.normal_history = unloading_offset.data();
     for (int k = 0; k < Dim; ++k) h.spring[k] = spring[k].data();
     return h;
   }

@@ -9,7 +9,7 @@
 // Tolerance: 64 eps of the largest |contribution| to an atom's sum times the atom's number of
 // pairs (the two loops round the same operations, up to FMA contraction); bit for bit where
 // there are no packets (long double), which checks the order of the sums.
-#include <cohesive/batch.hpp>
+#include <cohesive/pairs.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -118,7 +118,7 @@ struct history_arrays {
   }
   cohesive::batch_contact_history<S, Dim> view() {
     cohesive::batch_contact_history<S, Dim> h{};
-    h.unloading_offset = offset.data();
+    h.normal_history = offset.data();
     for (int k = 0; k < Dim; ++k) h.spring[k] = spring[k].data();
     return h;
   }

@@ -1,0 +1,170 @@
+// cohesive/normal_law.hpp: what every host asks a normal law, with the defaults of a law that
+// acts only while the grains overlap.
+//
+// A law says, through two optional members, where it acts (docs/concepts.md, "Interaction
+// range"):
+//
+//   law.engaged(δ, h)        whether the law acts at overlap δ given the history h before this
+//                            evaluation: a contact forms, persists or breaks. Default δ > 0.
+//                            It may take the lane type of detail/lanes.hpp as well as the
+//                            scalar, and then returns a mask.
+//   law.interaction_range()  the largest separation s = −δ ≥ 0 at which the law can act, for
+//                            neighbour cutoffs and skins. Default 0.
+//
+// A law that forms at touch and holds its contact beyond it (full JKR theory down to −δ_c, a
+// liquid bridge down to its rupture distance) records the contact in its history, and
+// `engaged` reads it there; a law that acts before contact (reversible adhesion) answers from δ
+// alone. Whenever `engaged` is false the law's `force` returns 0 and resets its history, and a
+// composed contact resets every part's history (contact.hpp).
+//
+// The three laws of Mandal, Nicolas & Pouliquen (PNAS 2020) keep the defaults: they act for
+// δ > 0 only and their histories reset at δ ≤ 0.
+#pragma once
+
+#include <type_traits>
+#include <utility>
+
+#include "config.hpp"
+
+namespace cohesive {
+
+/// A normal force split into its parts (all positive = repulsive): total = elastic + damping.
+/// V is the scalar type, or a lane type in the batch drivers.
+template <class V>
+struct normal_force_parts {
+  V total;    ///< N, what `force` returns
+  V elastic;  ///< N_el, the rate-independent part (what Coulomb limits are built on)
+  V damping;  ///< the viscous part; damping · δ̇ is the power it dissipates
+};
+
+namespace detail {
+
+/// The SIMD value type of detail/lanes.hpp (declared here so that the scalar laws can tell it
+/// apart without including Eigen).
+template <class Scalar>
+struct lanes;
+
+template <class V>
+struct is_lanes : std::false_type {};
+template <class Scalar>
+struct is_lanes<lanes<Scalar>> : std::true_type {};
+
+/// The scalar a value type is made of.
+template <class V>
+struct scalar_of {
+  using type = V;
+};
+template <class Scalar>
+struct scalar_of<lanes<Scalar>> {
+  using type = Scalar;
+};
+
+/// The mask type of V: bool for a scalar.
+template <class V>
+using mask_of = decltype(std::declval<const V&>() < std::declval<const V&>());
+
+/// A scalar's mask is a bool: any and all are the bool itself (lanes.hpp has the lane forms).
+COHESIVE_HD constexpr bool any(bool m) noexcept { return m; }
+COHESIVE_HD constexpr bool all(bool m) noexcept { return m; }
+
+/// A mask that records the lanes that left a kernel's common path (a bool for a scalar, which
+/// never sets it: the scalar code takes the scaled forms in place).
+template <class V>
+COHESIVE_HD COHESIVE_INLINE mask_of<V> no_rare() noexcept {
+  return V(1) < V(0);
+}
+
+/// Zero of a kernel's result type: a value, or force parts.
+template <class T>
+struct zero_of {
+  COHESIVE_HD static constexpr T value() noexcept { return T(0); }
+};
+template <class V>
+struct zero_of<normal_force_parts<V>> {
+  COHESIVE_HD static constexpr normal_force_parts<V> value() noexcept { return {V(0), V(0), V(0)}; }
+};
+
+/// A lane mask applied to a result: lanes where `on` is clear become 0 (`keep`, lanes.hpp).
+template <class Mask, class V>
+COHESIVE_HD COHESIVE_INLINE V keep_where(const Mask& on, const V& x) noexcept {
+  return keep(on, x);
+}
+template <class Mask, class V>
+COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> keep_where(const Mask& on,
+                                                            const normal_force_parts<V>& x) noexcept {
+  return {keep(on, x.total), keep(on, x.elastic), keep(on, x.damping)};
+}
+
+/// f() where `on` holds, else zero. For a scalar a branch: a host's contacts rarely change
+/// state from one step to the next, and nothing is computed for the pairs out of reach. For
+/// lanes, every lane computes f() and the mask zeroes those out of reach.
+template <class Mask, class F>
+COHESIVE_HD COHESIVE_INLINE auto when(const Mask& on, F&& f) noexcept {
+  using R = decltype(f());
+  if constexpr (std::is_same<Mask, bool>::value) {
+    if (!on) return zero_of<R>::value();
+    return f();
+  } else {
+    return keep_where(on, f());
+  }
+}
+
+template <class Law, class = void>
+struct has_interaction_range : std::false_type {};
+template <class Law>
+struct has_interaction_range<Law,
+                             std::void_t<decltype(std::declval<const Law&>().interaction_range())>>
+    : std::true_type {};
+
+template <class Law, class V, class H, class = void>
+struct has_engaged : std::false_type {};
+template <class Law, class V, class H>
+struct has_engaged<Law, V, H,
+                   std::void_t<decltype(std::declval<const Law&>().engaged(
+                       std::declval<const V&>(), std::declval<const H&>()))>> : std::true_type {};
+
+/// f() where `on` holds, else `otherwise`: a branch for a scalar, a select for lanes.
+template <class Mask, class F, class R>
+COHESIVE_HD COHESIVE_INLINE R when(const Mask& on, F&& f, const R& otherwise) noexcept {
+  if constexpr (std::is_same<Mask, bool>::value) {
+    if (!on) return otherwise;
+    return f();
+  } else {
+    return select(on, R(f()), otherwise);
+  }
+}
+
+}  // namespace detail
+
+/// The largest separation −δ ≥ 0 at which `law` can act (0: only while the grains overlap). A
+/// host adds it to the sum of the radii for its neighbour cutoff.
+template <class Law>
+COHESIVE_HD constexpr typename Law::scalar_type interaction_range(const Law& law) noexcept {
+  if constexpr (detail::has_interaction_range<Law>::value) {
+    return law.interaction_range();
+  } else {
+    (void)law;
+    return typename Law::scalar_type(0);
+  }
+}
+
+/// Whether `law` acts at overlap δ with history `h` (as it was before this evaluation): δ > 0
+/// unless the law says otherwise. `V` is the scalar type or a lane type (then a mask).
+template <class Law, class V, class H>
+COHESIVE_HD COHESIVE_INLINE auto engaged(const Law& law, const V& overlap, const H& h) noexcept {
+  if constexpr (detail::has_engaged<Law, V, H>::value) {
+    return law.engaged(overlap, h);
+  } else {
+    (void)law;
+    (void)h;
+    return V(0) < overlap;
+  }
+}
+
+/// Whether the law acts beyond contact at all (a range, or a history-held contact).
+template <class Law>
+constexpr bool acts_beyond_contact =
+    detail::has_interaction_range<Law>::value ||
+    detail::has_engaged<Law, typename Law::scalar_type, typename Law::history_type>::value;
+
+}  // namespace cohesive

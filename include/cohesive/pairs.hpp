@@ -1,0 +1,234 @@
+// cohesive/pairs.hpp: a host's whole pair loop (`batch_evaluate_pairs`): the atoms' arrays and a
+// pair list in, forces and torques added to the atoms.
+//
+// For each pair p, the contact between atoms first[p] and second[p] as make_geometry +
+// contact::evaluate compute it, with the pair's history at index p, and the results added to
+// the atoms: force[first] += F, force[second] −= F, torque[first] += τ_i, torque[second] += τ_j.
+// Pairs are taken in blocks of 64: their atoms' fields are gathered by index (d = x_i − x_j and
+// Δv = v_i − v_j taken on the way), the geometry and the contact computed in lanes where the
+// composition has lane kernels (batch.hpp), and the results added pair after pair in the order
+// of the list, so pairs may share atoms in any order and each atom's sum adds the same per-pair
+// values in the same order as the scalar loop. A lane off the common path (coincident centres,
+// |d|² out of the squares' range, a NaN, an infinite mass) goes through the scalar code.
+// (docs/embedding.md, "Many contacts at once".)
+#pragma once
+
+#include <cstddef>
+
+#include "batch.hpp"
+#include "geometry.hpp"
+
+namespace cohesive {
+
+/// A host's atom arrays, atom after atom (LAMMPS's x[i][k], v, omega, f, torque): Dim scalars
+/// per atom for the position, the velocity and the force, 3 in 3D and 1 in 2D for the angular
+/// velocity and the torque; one scalar per atom for the radius and the mass. `force` and
+/// `torque` are accumulated into, not overwritten.
+template <class Scalar, int Dim>
+struct batch_atoms {
+  static constexpr int angular_components = detail::angular_components<Dim>;
+  const Scalar* position;
+  const Scalar* velocity;
+  const Scalar* angular_velocity;
+  const Scalar* radius;
+  const Scalar* mass;
+  Scalar* force;
+  Scalar* torque;
+};
+
+namespace detail {
+
+/// One block of pairs gathered into lanes: the differences d = x_i − x_j and Δv = v_i − v_j,
+/// both spins, radii and masses in; the forces and torques out. Small enough for L1 (a 3D
+/// double block is 12.8 kB), aligned for packet loads.
+template <class Scalar, int Dim>
+struct pair_block {
+  static constexpr std::size_t size = 64;
+  static constexpr int A = angular_components<Dim>;
+  alignas(64) Scalar d[Dim][size];
+  alignas(64) Scalar dv[Dim][size];
+  alignas(64) Scalar wi[A][size];
+  alignas(64) Scalar wj[A][size];
+  alignas(64) Scalar ri[size];
+  alignas(64) Scalar rj[size];
+  alignas(64) Scalar mi[size];
+  alignas(64) Scalar mj[size];
+  alignas(64) Scalar force[Dim][size];
+  alignas(64) Scalar ti[A][size];
+  alignas(64) Scalar tj[A][size];
+};
+
+/// Pairs base … base + m − 1 of the list gathered into the block.
+template <class Scalar, int Dim, class Index>
+void gather_block(pair_block<Scalar, Dim>& b, const Index* first, const Index* second,
+                  const batch_atoms<Scalar, Dim>& atoms, std::size_t base, std::size_t m) noexcept {
+  constexpr std::size_t A = static_cast<std::size_t>(pair_block<Scalar, Dim>::A), D = Dim;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = static_cast<std::size_t>(first[base + k]);
+    const std::size_t j = static_cast<std::size_t>(second[base + k]);
+    for (std::size_t q = 0; q < D; ++q) {
+      b.d[q][k] = atoms.position[D * i + q] - atoms.position[D * j + q];
+      b.dv[q][k] = atoms.velocity[D * i + q] - atoms.velocity[D * j + q];
+    }
+    for (std::size_t q = 0; q < A; ++q) {
+      b.wi[q][k] = atoms.angular_velocity[A * i + q];
+      b.wj[q][k] = atoms.angular_velocity[A * j + q];
+    }
+    b.ri[k] = atoms.radius[i];
+    b.rj[k] = atoms.radius[j];
+    b.mi[k] = atoms.mass[i];
+    b.mj[k] = atoms.mass[j];
+  }
+}
+
+/// Pair k of a block through the scalar make_geometry and contact::evaluate.
+template <class Contact, int Dim, class Histories>
+void pair_one(const Contact& c, pair_block<typename Contact::scalar_type, Dim>& b, std::size_t k,
+              typename Contact::scalar_type dt, const Histories& h, std::size_t pair) noexcept {
+  using S = typename Contact::scalar_type;
+  vector_t<S, Dim> d, dv;
+  for (int q = 0; q < Dim; ++q) {
+    d[q] = b.d[q][k];
+    dv[q] = b.dv[q][k];
+  }
+  angular_t<S, Dim> wi, wj;
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) {
+      wi[q] = b.wi[q][k];
+      wj[q] = b.wj[q][k];
+    }
+  } else {
+    wi = b.wi[0][k];
+    wj = b.wj[0][k];
+  }
+  const contact_geometry<S, Dim> g =
+      geometry_from_differences<S, Dim>(d, dv, wi, wj, b.ri[k], b.rj[k], b.mi[k], b.mj[k]);
+  store_result(evaluate_with_array_history(c, g, dt, h, pair), b.force, b.ti, b.tj, k);
+}
+
+/// Pairs k … k + width − 1 of a block in lanes: geometry_kernel, then the contact. False,
+/// writing nothing, if a lane is off the common path.
+template <class Contact, int Dim>
+COHESIVE_INLINE bool pair_lanes(const Contact& c, const lanes<typename Contact::scalar_type>& dt,
+                                pair_block<typename Contact::scalar_type, Dim>& b, std::size_t k,
+                                const batch_contact_history<typename Contact::scalar_type, Dim>& h,
+                                std::size_t pair) noexcept {
+  using S = typename Contact::scalar_type;
+  using V = lanes<S>;
+  using Normal = typename Contact::normal_type;
+  constexpr int A = angular_components<Dim>;
+  V d[Dim], dv[Dim], wi[A], wj[A];
+  for (int q = 0; q < Dim; ++q) {
+    d[q] = V::load(b.d[q] + k);
+    dv[q] = V::load(b.dv[q] + k);
+  }
+  for (int q = 0; q < A; ++q) {
+    wi[q] = V::load(b.wi[q] + k);
+    wj[q] = V::load(b.wj[q] + k);
+  }
+  geometry_arrays<V, Dim> g;
+  if (any(geometry_kernel<Dim>(d, dv, wi, wj, V::load(b.ri + k), V::load(b.rj + k),
+                               V::load(b.mi + k), V::load(b.mj + k), g)))
+    return false;
+  V xi[Dim], force[Dim], ti[A], tj[A], normal_force;
+  for (int q = 0; q < Dim; ++q) xi[q] = V::load(h.spring[q] + pair);
+  S* const fields[1] = {h.normal_history};
+  auto hn = load_history<Normal>(fields, pair);
+  if (any(lane_spring_contact(c, dt, g, hn, xi, force, ti, tj, normal_force))) return false;
+  for (int q = 0; q < Dim; ++q) {
+    xi[q].store(h.spring[q] + pair);
+    force[q].store(b.force[q] + k);
+  }
+  for (int q = 0; q < A; ++q) {
+    ti[q].store(b.ti[q] + k);
+    tj[q].store(b.tj[q] + k);
+  }
+  store_history<Normal>(fields, pair, hn);
+  return true;
+}
+
+/// The pair loop behind both forms of batch_evaluate_pairs.
+template <class Contact, int Dim, class Index, class Histories>
+void pair_loop(const Contact& c, std::size_t n, const Index* first, const Index* second,
+               const batch_atoms<typename Contact::scalar_type, Dim>& atoms,
+               typename Contact::scalar_type dt, const Histories& h) noexcept {
+  static_assert(Dim == 2 || Dim == 3, "contacts are 2D or 3D");
+  using S = typename Contact::scalar_type;
+  using block_type = pair_block<S, Dim>;
+  constexpr std::size_t A = static_cast<std::size_t>(block_type::A), D = Dim;
+  constexpr bool in_lanes =
+      lane_contact<Contact> &&
+      std::is_same<Histories, batch_contact_history<S, Dim>>::value;
+  block_type b;
+  // The first atom's force and torque are summed in registers while consecutive pairs share it
+  // (a half neighbour list, LAMMPS's, is grouped by its first atom), in the same order as the
+  // scalar loop's additions to memory.
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
+  std::size_t run = none;
+  S run_force[D] = {}, run_torque[A] = {};
+  const auto run_flush = [&]() noexcept {
+    if (run == none) return;
+    for (std::size_t p = 0; p < D; ++p) atoms.force[D * run + p] = run_force[p];
+    for (std::size_t p = 0; p < A; ++p) atoms.torque[A * run + p] = run_torque[p];
+  };
+  for (std::size_t base = 0; base < n; base += block_type::size) {
+    const std::size_t m = n - base < block_type::size ? n - base : block_type::size;
+    gather_block(b, first, second, atoms, base, m);
+    std::size_t k = 0;
+    if constexpr (in_lanes) {
+      constexpr std::size_t W = lanes<S>::width;
+      static_assert(block_type::size % W == 0, "a block holds whole packets");
+      const lanes<S> step(dt);
+      for (; k + W <= m; k += W)
+        if (!pair_lanes(c, step, b, k, h, base + k))
+          for (std::size_t lane = k; lane < k + W; ++lane) pair_one(c, b, lane, dt, h, base + lane);
+    }
+    for (; k < m; ++k) pair_one(c, b, k, dt, h, base + k);
+    for (std::size_t q = 0; q < m; ++q) {  // scatter, in the order of the list
+      const std::size_t i = static_cast<std::size_t>(first[base + q]);
+      const std::size_t j = static_cast<std::size_t>(second[base + q]);
+      if (i != run) {  // a new run of pairs of one first atom: its sums go to registers
+        run_flush();
+        run = i;
+        for (std::size_t p = 0; p < D; ++p) run_force[p] = atoms.force[D * i + p];
+        for (std::size_t p = 0; p < A; ++p) run_torque[p] = atoms.torque[A * i + p];
+      }
+      for (std::size_t p = 0; p < D; ++p) run_force[p] += b.force[p][q];
+      for (std::size_t p = 0; p < A; ++p) run_torque[p] += b.ti[p][q];
+      if (j == run) {  // (a pair of an atom with itself: the sums pass through memory)
+        run_flush();
+        run = none;
+      }
+      for (std::size_t p = 0; p < D; ++p) atoms.force[D * j + p] -= b.force[p][q];
+      for (std::size_t p = 0; p < A; ++p) atoms.torque[A * j + p] += b.tj[p][q];
+    }
+  }
+  run_flush();
+}
+
+}  // namespace detail
+
+/// A host's pair loop for contact<Normal, cundall_strack> with the histories as arrays by pair
+/// (batch_contact_history): in lanes where the normal law has lane kernels. The index type is
+/// the host's (int for LAMMPS). No array may overlap another, except that the atom arrays are
+/// read and added to in place.
+template <class Normal, int Dim, class Index>
+void batch_evaluate_pairs(
+    const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c, std::size_t n,
+    const Index* first, const Index* second,
+    const batch_atoms<typename Normal::scalar_type, Dim>& atoms, typename Normal::scalar_type dt,
+    const batch_contact_history<typename Normal::scalar_type, Dim>& h) noexcept {
+  detail::pair_loop(c, n, first, second, atoms, dt, h);
+}
+
+/// The same for any composition, with one history object per pair. (Scalar, pair after pair.)
+template <class Contact, int Dim, class Index>
+void batch_evaluate_pairs(const Contact& c, std::size_t n, const Index* first,
+                          const Index* second,
+                          const batch_atoms<typename Contact::scalar_type, Dim>& atoms,
+                          typename Contact::scalar_type dt,
+                          typename Contact::history_type* h) noexcept {
+  detail::pair_loop(c, n, first, second, atoms, dt, h);
+}
+
+}  // namespace cohesive
