@@ -7,7 +7,7 @@
 // Units: d = 1 (particle diameter), m = 1 (mass of ONE particle), g = 1: forces in mg, lengths in
 // d, times in sqrt(d/g), velocities in sqrt(gd), energies in mgd. m_eff = m/2.
 //
-// Parameters (../shared/PHYSICS.md §5, SI Figs. S5 and S6):
+// Parameters (Mandal, Nicolas & Pouliquen, PNAS 117 (2020), SI Figs. S5 and S6):
 //   Hookean-JKR             k_n = 2e5 mg/d,        N_c = 100 mg, Q = 10 and Q = 0.94
 //   Hertzian-DMT            k_n = 1e6 mg/d^{3/2},  N_c = 100 mg, Q = 10
 //   hysteretic Hookean-DMT  k_n = 2e5 mg/d, k'_n = 2 k_n, N_c = 100 mg, Q = 0.94
@@ -427,7 +427,7 @@ void thresholds(const fs::path& csv_path) {
   std::printf("   (F_h in units (N_c/k_n) sqrt(k_n/m); F_h(Q_n-) at Q = Q_n (1 - 1e-4): v_c jumps from "
               "this to 0 at Q_n)\n");
 
-  // -- the lightly damped limit (PHYSICS.md §4): F1² Q → 80√2π/81 ≈ 4.388, F2² Q → ≈ 14.38 ----------
+  // -- the lightly damped limit (light-damping limit of SI Eq. 6, 7): F1² Q → 80√2π/81 ≈ 4.388, F2² Q → ≈ 14.38 ----------
   std::printf("\n-- lightly damped limit: F1^2 Q -> 80 sqrt(2) pi/81 = %.5g, F2^2 Q -> 14.38\n",
               80 * std::sqrt(2.0) * pi / 81);
   for (double q : {1e2, 1e3, 1e4}) {

@@ -52,8 +52,8 @@ void run(byte_source& in, const std::optional<Law>& made) {
   robustness::verdict v;
   v.set_context(robustness::describe(law));
   const double m = in_decades(in, -6, 6);
-  const double nc = cohesive::detail::adhesion_of(law);
-  const double v0 = nc > 0 ? cohesive::detail::natural_velocity(law, m) : 1.0;
+  const double nc = law.adhesion();
+  const double v0 = nc > 0 ? cohesive::collision_law::natural_velocity(law, m) : 1.0;
   gsl_error_handler_t* const mine = &sentinel_handler;
   gsl_set_error_handler(mine);
   const bool critical = in.below(16) == 0;

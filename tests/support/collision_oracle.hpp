@@ -2,13 +2,13 @@
 // of SI 9, used by tests/unit/test_collision*.cpp to check cohesive/collision.hpp.
 //
 // Nothing here includes a cohesive header: every oracle works on the dimensionless equations
-// written out again from ../shared/PHYSICS.md, so that a slip in the library's scaling or force
+// written out again from Mandal, Nicolas & Pouliquen, PNAS 117 (2020), SI 1, 2, 9, so that a slip in the library's scaling or force
 // cannot cancel against the same slip here.
 //
 //   Hookean-JKR   x = δ/δ_eq, t̃ = t sqrt(k_n/m):                x'' = −2x − x'/Q + 2 sqrt(x)   (SI Eq. 6)
 //   Hertzian-DMT  x = δ/δ_eq, t̃ = t sqrt(k_n/m)(N_c/k_n)^{1/6}: x'' = −x^{1/2}(2x + (√3/Q)x') + 2 (SI Eq. 7)
 //   hysteretic    x = δ/(N_c/k_n), t̃ = t sqrt(k_n/m), r = k'_n/k_n:
-//                 x'' = −2 clamp(r(x − x_0), x − 1, x) − x'/Q       (PHYSICS.md §3, m_eff = m/2)
+//                 x'' = −2 clamp(r(x − x_0), x − 1, x) − x'/Q       (SI 2, m_eff = m/2)
 //
 // The oracles:
 //   - `simpson`: composite Simpson quadrature (for the large-Q constants);
@@ -217,7 +217,7 @@ rk4_outcome rk4_collide(const Eq& eq, double v, double h, double t_max,
       out.escape_energy = Eq::potential(e.x) + 0.5 * e.u * e.u;
       if (!continue_after_capture) return out;
     }
-    // Energy proof (PHYSICS.md §4): E = ½x'² + V(x) only decreases and is >= 0 at x = 0, so
+    // Energy proof (docs/collision.md §2): E = ½x'² + V(x) only decreases and is >= 0 at x = 0, so
     // E < 0 at any time means capture (needed where the pair creeps into the well without
     // ever turning, e.g. the critically damped JKR case Q = 1/2 at low speed).
     const double energy = 0.5 * n.u * n.u + Eq::potential(n.x > 0 ? n.x : 0.0);

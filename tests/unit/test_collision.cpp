@@ -1,4 +1,4 @@
-// Tests of cohesive/collision.hpp (issue 3, items 1-3 and 5): the contract, validation and GSL
+// Tests of cohesive/collision.hpp: the contract, validation and GSL
 // hygiene, the closed forms (undamped, no adhesion), the sticking regimes, dimensional scaling,
 // extreme parameters, the stiffness switch and every GSL stepper.
 //
@@ -7,7 +7,8 @@
 // test_collision_reference.cpp; the oracles are in tests/support/collision_oracle.hpp.
 //
 // Units: every dimensionless velocity below is in the law's natural velocity of SI 9, written
-// out here from PHYSICS.md rather than taken from the library:
+// out here from Mandal, Nicolas & Pouliquen, PNAS 117 (2020), SI 9, rather than taken from
+// the library:
 //   Hookean-JKR    v0 = δ_eq sqrt(k_n/m),                  δ_eq = 4 N_c/k_n
 //   Hertzian-DMT   v0 = δ_eq sqrt(k_n/m) (N_c/k_n)^{1/6},  δ_eq = (N_c/k_n)^{2/3}
 //   hysteretic     v0 = (N_c/k_n) sqrt(k_n/m)
@@ -58,7 +59,7 @@ bool all_finite(const collision_outcome& r) {
          std::isfinite(r.escape_energy) && (r.stuck ? std::isinf(r.contact_time) : std::isfinite(r.contact_time));
 }
 
-// The closed forms of the linear spring-dashpot on the reduced mass m/2 (PHYSICS.md §1).
+// The closed forms of the linear spring-dashpot on the reduced mass m/2 (the damped linear oscillator).
 double linear_restitution(double q) { return std::exp(-oracle::pi / std::sqrt(8 * q * q - 1)); }
 double linear_contact_time(double k, double m, double gamma) {
   return oracle::pi / std::sqrt(2 * k / m - gamma * gamma / 4);
@@ -313,7 +314,7 @@ TEST_CASE("without adhesion an overdamped pair never separates", "[collision][cl
       }
     }
   }
-  // Without adhesion an overdamped linear law is decided analytically (PHYSICS.md §1: the
+  // Without adhesion an overdamped linear law is decided analytically (the damped linear oscillator: the
   // overdamped oscillator never returns to δ = 0), whatever the time limit.
   for (double q : {0.2, 0.3}) {
     CAPTURE(q);

@@ -1,4 +1,4 @@
-// Tests of cohesive/collision.hpp against independent solutions (issue 3, items 2 and 5):
+// Tests of cohesive/collision.hpp against independent solutions:
 //   - the large-Q limit of v_c² Q, by quadrature over the zero-energy orbit;
 //   - F1(Q), F2(Q) against a fixed-step RK4 integration of SI Eq. 6 and 7, and the honesty of
 //     critical_velocity's error estimate against it;
@@ -92,7 +92,7 @@ TEST_CASE("large Q: v_c² Q tends to the quadrature constants with an O(1/Q) cor
   const double c_dmt = oracle::dmt_large_q_constant();
   CHECK(std::fabs(c_jkr - oracle::jkr_large_q_constant(20000)) <= 1e-12 * c_jkr);  // converged
   CHECK(std::fabs(c_dmt - oracle::dmt_large_q_constant(20000)) <= 1e-12 * c_dmt);
-  CHECK(c_jkr == Approx(80 * std::sqrt(2.0) * oracle::pi / 81).epsilon(1e-12));  // PHYSICS.md §4
+  CHECK(c_jkr == Approx(80 * std::sqrt(2.0) * oracle::pi / 81).epsilon(1e-12));  // the light-damping limit of SI Eq. 6
   CHECK(c_dmt == Approx(14.38).epsilon(5e-4));                                    // "≈ 14.38"
 
   const critical_velocity_options o = with_relative_tolerance(1e-10);

@@ -1,5 +1,5 @@
-// The collision solver over a coarse version of the extreme-parameter matrix (issue 7, items 2
-// and 5; docs/robustness.md): every collision in the matrix returns a self-consistent outcome
+// The collision solver over a coarse version of the extreme-parameter matrix
+// (docs/robustness.md): every collision in the matrix returns a self-consistent outcome
 // (robustness::check_outcome), the non-cohesive limit of the restitution is continuous, the
 // dimensionless critical velocity does not depend on the scales (twelve decades of stiffness,
 // ten of adhesion), out-of-domain arguments are rejected by name, and the findings of the
