@@ -123,10 +123,11 @@ void run(byte_source& in) {
                                                 mass[i], mass[j]);
     const T reach = std::fabs(radius[i]) + std::fabs(radius[j]);
     const T ulps = T(64) * std::numeric_limits<T>::epsilon();
-    const bool out = !(g.overlap > T(0)) &&
+    H& sh = scalar[p];
+    // out of the law's reach (normal_law.hpp; δ ≤ 0 for the paper's laws), beyond rounding
+    const bool out = !cohesive::engaged(law, g.overlap, sh.normal()) &&
                      (g.overlap != g.overlap || !(reach == reach) ||
                       g.overlap < -ulps * (reach + std::fabs(g.overlap) + T(1)) * T(16));
-    H& sh = scalar[p];
     (void)c.evaluate(g, dt, sh);
     if (!wild && !arbitrary_history) {
       // finite inputs: a NaN spring only where the scalar one is NaN or beyond the squares' range

@@ -3,12 +3,13 @@
 // What a host has to do around the library, and nothing more:
 //   - particles in plain arrays (position, velocity, angular velocity, force, torque), some of
 //     them fixed (the grains glued to a rough base: infinite mass, never moved);
-//   - a neighbour list (Verlet list) of the pairs closer than R_i + R_j + skin, built with a cell
+//   - a neighbour list (Verlet list) of the pairs closer than R_i + R_j + range + skin, where
+//     range is how far beyond contact the normal law acts (normal_law.hpp), built with a cell
 //     list, periodic along the axes that ask for it, and rebuilt when a grain has moved more
 //     than skin/2 (positions are wrapped into the box only then, so each pair keeps its image);
 //   - one history per listed pair, in a flat array sorted by the pair key (i, j), i < j. The
-//     kernel resets it to `{}` when the pair stops touching (δ ≤ 0); a pair leaving the list
-//     loses it; a rebuild carries the histories of the pairs that stay over by key;
+//     kernel resets it to `{}` when the law stops acting (δ ≤ 0 for the paper's laws); a pair
+//     leaving the list loses it; a rebuild carries the histories of the pairs that stay over;
 //   - velocity Verlet with rotation (Allen & Tildesley, Computer Simulation of Liquids, §3.2):
 //     half kick, drift, forces at the half-step velocities, half kick;
 //   - optionally the energy ledger: kinetic + stored + dissipated (the contact's power breakdown)
@@ -51,7 +52,7 @@ struct settings {
   box<Dim> domain;
   vector<Dim> gravity = vector<Dim>::Zero();  ///< acceleration g (per unit mass)
   double time_step = 0;                       ///< dt (the law's recommended_time_step)
-  double skin = 0.2;                          ///< pairs closer than R_i + R_j + skin are listed
+  double skin = 0.2;  ///< pairs closer than R_i + R_j + the law's range + skin are listed
   bool energy_ledger = false;                 ///< call evaluate with the power breakdown
 };
 

@@ -16,6 +16,7 @@
 #include "jkr_hooke.hpp"
 #include "material.hpp"
 #include "normal_law.hpp"
+#include "pair_law.hpp"
 #include "pairs.hpp"
 #include "math.hpp"
 #include "rheology.hpp"

@@ -61,6 +61,8 @@ class dmt_hertz {
   }
 
   explicit dmt_hertz(const params& p) : p_(p) { detail::throw_if_invalid(check(p)); }
+  /// Without validation (pair_law.hpp: parameters derived from validated material constants).
+  COHESIVE_HD dmt_hertz(const params& p, detail::unchecked_t) noexcept : p_(p) {}
   dmt_hertz(Scalar stiffness, Scalar adhesion, Scalar damping = Scalar(0))
       : dmt_hertz(params{stiffness, adhesion, damping}) {}
 
@@ -83,21 +85,40 @@ class dmt_hertz {
     return dmt_hertz(stiffness, adhesion, damping);
   }
 
-  /// The law of LAMMPS's `dmt` model with `damping viscoelastic`: k_n = (4/3) E_eff sqrt(R_eff),
-  /// N_c = 4πγR_eff (γ per surface, material.hpp), γ_n = η_n0 sqrt(R_eff) where η_n0 is LAMMPS's
-  /// damping coefficient (its force is η_n0 m_eff a δ̇ with contact radius a = sqrt(R_eff δ)).
+  /// Material constants from which each pair's law follows with its effective radius R*
+  /// (pair_law.hpp), as LAMMPS's `dmt` model with `damping viscoelastic`: k_n = (4/3) E* sqrt(R*),
+  /// N_c = 4πγR* (γ per surface, material.hpp), γ_n = η_n0 sqrt(R*), where η_n0 is LAMMPS's
+  /// damping coefficient (its force is η_n0 m_eff a δ̇ with contact radius a = sqrt(R* δ)).
+  struct material {
+    Scalar effective_modulus;                   ///< E* [pressure], > 0
+    surface_energy<Scalar> energy;              ///< γ of one surface (or w = 2γ, as constructed)
+    Scalar viscoelastic_coefficient = Scalar(0);  ///< η_n0 [1/(time length)], >= 0
+  };
+  static parameter_check check_material(const material& m) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("dmt_hertz", "effective_modulus", m.effective_modulus),
+         detail::require_nonnegative_finite("dmt_hertz", "viscoelastic_coefficient",
+                                            m.viscoelastic_coefficient)});
+  }
+  /// The law of a pair of effective radius R* (> 0, finite: not checked here).
+  COHESIVE_HD static dmt_hertz at_radius(const material& m, Scalar effective_radius) noexcept {
+    using std::sqrt;
+    return dmt_hertz(params{hertz_stiffness(m.effective_modulus, effective_radius),
+                            dmt_pull_off_force(effective_radius, m.energy),
+                            m.viscoelastic_coefficient * sqrt(effective_radius)},
+                     detail::unchecked_t{});
+  }
+
+  /// The same law for one R*, validated.
   static dmt_hertz from_material(Scalar effective_modulus, Scalar effective_radius,
                                  surface_energy<Scalar> energy,
                                  Scalar viscoelastic_coefficient = Scalar(0)) {
+    const material m{effective_modulus, energy, viscoelastic_coefficient};
     detail::throw_if_invalid(detail::first_violation(
         {detail::require_positive_finite("dmt_hertz", "effective_modulus", effective_modulus),
          detail::require_positive_finite("dmt_hertz", "effective_radius", effective_radius),
-         detail::require_nonnegative_finite("dmt_hertz", "viscoelastic_coefficient",
-                                            viscoelastic_coefficient)}));
-    using std::sqrt;
-    return dmt_hertz(hertz_stiffness(effective_modulus, effective_radius),
-                     dmt_pull_off_force(effective_radius, energy),
-                     viscoelastic_coefficient * sqrt(effective_radius));
+         check_material(m)}));
+    return dmt_hertz(at_radius(m, effective_radius).parameters());
   }
 
   // ---- kernels -------------------------------------------------------------------------

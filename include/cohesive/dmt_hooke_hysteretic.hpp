@@ -78,8 +78,11 @@ class dmt_hooke_hysteretic {
          detail::require_nonnegative_finite("dmt_hooke_hysteretic", "damping", p.damping)});
   }
 
-  explicit dmt_hooke_hysteretic(const params& p) : p_(p) {
+  explicit dmt_hooke_hysteretic(const params& p) : dmt_hooke_hysteretic(p, detail::unchecked_t{}) {
     detail::throw_if_invalid(check(p));
+  }
+  /// Without validation (pair_law.hpp: parameters derived from validated material constants).
+  COHESIVE_HD dmt_hooke_hysteretic(const params& p, detail::unchecked_t) noexcept : p_(p) {
     stiffness_gap_ = p.unloading_stiffness - p.loading_stiffness;
     offset_slope_ = stiffness_gap_ / p.unloading_stiffness;     // 1 − k_n/k'_n, no cancellation
     offset_shift_ = p.adhesion / p.unloading_stiffness;         // N_c / k'_n
@@ -109,7 +112,26 @@ class dmt_hooke_hysteretic {
     return dmt_hooke_hysteretic(loading_stiffness, unloading_stiffness, adhesion, damping);
   }
 
-  /// The law with the DMT pull-off force N_c = 4πγR_eff (γ per surface, material.hpp).
+  /// Material constants from which each pair's law follows with its effective radius R*
+  /// (pair_law.hpp): the DMT pull-off force N_c = 4πγR* (γ per surface, material.hpp).
+  struct material {
+    Scalar loading_stiffness;       ///< k_n [force/length], > 0
+    Scalar unloading_stiffness;     ///< k'_n [force/length], > k_n
+    surface_energy<Scalar> energy;  ///< γ of one surface (or w = 2γ, as constructed)
+    Scalar damping = Scalar(0);     ///< γ_n [1/time], >= 0
+  };
+  static parameter_check check_material(const material& m) noexcept {
+    return check(params{m.loading_stiffness, m.unloading_stiffness, Scalar(0), m.damping});
+  }
+  /// The law of a pair of effective radius R* (> 0, finite: not checked here).
+  COHESIVE_HD static dmt_hooke_hysteretic at_radius(const material& m,
+                                                    Scalar effective_radius) noexcept {
+    return dmt_hooke_hysteretic(params{m.loading_stiffness, m.unloading_stiffness,
+                                       dmt_pull_off_force(effective_radius, m.energy), m.damping},
+                                detail::unchecked_t{});
+  }
+
+  /// The same law for one R*, validated: N_c = 4πγR*.
   static dmt_hooke_hysteretic from_surface_energy(Scalar loading_stiffness,
                                                   Scalar unloading_stiffness,
                                                   Scalar effective_radius,
@@ -117,11 +139,11 @@ class dmt_hooke_hysteretic {
                                                   Scalar damping = Scalar(0)) {
     detail::throw_if_invalid(detail::require_positive_finite(
         "dmt_hooke_hysteretic", "effective_radius", effective_radius));
-    return dmt_hooke_hysteretic(loading_stiffness, unloading_stiffness,
-                                dmt_pull_off_force(effective_radius, energy), damping);
+    return dmt_hooke_hysteretic(
+        at_radius(material{loading_stiffness, unloading_stiffness, energy, damping},
+                  effective_radius)
+            .parameters());
   }
-
-  // ---- kernels -------------------------------------------------------------------------
 
   // Kernels written once, on a value type V: the scalar here, detail::lanes<Scalar> in the
   // batch drivers (detail/lanes.hpp). The scalar overloads are the contract's signatures.

@@ -59,8 +59,11 @@ class jkr_hooke {
          detail::require_nonnegative_finite("jkr_hooke", "damping", p.damping)});
   }
 
-  explicit jkr_hooke(const params& p) : p_(p) {
+  explicit jkr_hooke(const params& p) : jkr_hooke(p, detail::unchecked_t{}) {
     detail::throw_if_invalid(check(p));
+  }
+  /// Without validation (pair_law.hpp: parameters derived from validated material constants).
+  COHESIVE_HD jkr_hooke(const params& p, detail::unchecked_t) noexcept : p_(p) {
     using std::sqrt;
     // r = sqrt(N_c k_n) = ½ sqrt(4 N_c k_n): a product of two square roots, each ≤ sqrt(max), so
     // r never overflows (2 r, i.e. sqrt(4 N_c k_n) itself, would once N_c k_n > max²/4).
@@ -88,14 +91,30 @@ class jkr_hooke {
     return jkr_hooke(stiffness, adhesion, damping);
   }
 
-  /// The law with its pull-off force set by JKR theory, N_c = 3πγR_eff (γ per surface; see
+  /// Material constants from which each pair's law follows with its effective radius R*
+  /// (pair_law.hpp): the pull-off force of JKR theory, N_c = 3πγR* (γ per surface; see
   /// material.hpp), for a stiffness k_n chosen by the caller (the Hookean-JKR law has no
   /// material stiffness of its own).
+  struct material {
+    Scalar stiffness;               ///< k_n [force/length], > 0
+    surface_energy<Scalar> energy;  ///< γ of one surface (or w = 2γ, as constructed)
+    Scalar damping = Scalar(0);     ///< γ_n [1/time], >= 0
+  };
+  static parameter_check check_material(const material& m) noexcept {
+    return check(params{m.stiffness, Scalar(0), m.damping});
+  }
+  /// The law of a pair of effective radius R* (> 0, finite: not checked here).
+  COHESIVE_HD static jkr_hooke at_radius(const material& m, Scalar effective_radius) noexcept {
+    return jkr_hooke(params{m.stiffness, jkr_pull_off_force(effective_radius, m.energy), m.damping},
+                     detail::unchecked_t{});
+  }
+
+  /// The same law for one R*, validated: N_c = 3πγR*.
   static jkr_hooke from_surface_energy(Scalar stiffness, Scalar effective_radius,
                                        surface_energy<Scalar> energy, Scalar damping = Scalar(0)) {
     detail::throw_if_invalid(
         detail::require_positive_finite("jkr_hooke", "effective_radius", effective_radius));
-    return jkr_hooke(stiffness, jkr_pull_off_force(effective_radius, energy), damping);
+    return jkr_hooke(at_radius(material{stiffness, energy, damping}, effective_radius).parameters());
   }
 
   // ---- kernels -------------------------------------------------------------------------

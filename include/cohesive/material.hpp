@@ -12,6 +12,7 @@
 
 #include <cmath>
 
+#include "config.hpp"
 #include "errors.hpp"
 #include "math.hpp"
 
@@ -29,8 +30,8 @@ class surface_energy {
     return surface_energy(w / Scalar(2));
   }
 
-  Scalar gamma() const noexcept { return gamma_; }                        ///< γ, one surface
-  Scalar work_of_adhesion() const noexcept { return Scalar(2) * gamma_; }  ///< w = 2γ
+  COHESIVE_HD Scalar gamma() const noexcept { return gamma_; }  ///< γ, one surface
+  COHESIVE_HD Scalar work_of_adhesion() const noexcept { return Scalar(2) * gamma_; }  ///< w = 2γ
 
  private:
   explicit surface_energy(Scalar gamma) : gamma_(gamma) {
@@ -74,21 +75,21 @@ Scalar effective_mass(Scalar mass_i, Scalar mass_j) noexcept {
 /// Hertz stiffness k_n = (4/3) E_eff sqrt(R_eff), so that N = k_n δ^{3/2} (Johnson Eq. 4.23;
 /// LAMMPS `hertz/material` and `dmt`).
 template <class Scalar>
-Scalar hertz_stiffness(Scalar effective_modulus, Scalar effective_radius) noexcept {
+COHESIVE_HD Scalar hertz_stiffness(Scalar effective_modulus, Scalar effective_radius) noexcept {
   using std::sqrt;
   return Scalar(4) / Scalar(3) * effective_modulus * sqrt(effective_radius);
 }
 
 /// DMT pull-off force 4πγR_eff = 2πwR_eff (Derjaguin, Muller & Toporov 1975; LAMMPS `dmt`).
 template <class Scalar>
-Scalar dmt_pull_off_force(Scalar effective_radius, surface_energy<Scalar> energy) noexcept {
+COHESIVE_HD Scalar dmt_pull_off_force(Scalar effective_radius, surface_energy<Scalar> energy) noexcept {
   return Scalar(4) * detail::pi<Scalar>() * energy.gamma() * effective_radius;
 }
 
 /// JKR pull-off force (fixed load) 3πγR_eff = (3/2)πwR_eff (Johnson, Kendall & Roberts 1971;
 /// LAMMPS `jkr`).
 template <class Scalar>
-Scalar jkr_pull_off_force(Scalar effective_radius, surface_energy<Scalar> energy) noexcept {
+COHESIVE_HD Scalar jkr_pull_off_force(Scalar effective_radius, surface_energy<Scalar> energy) noexcept {
   return Scalar(3) * detail::pi<Scalar>() * energy.gamma() * effective_radius;
 }
 

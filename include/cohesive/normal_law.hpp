@@ -39,6 +39,10 @@ struct normal_force_parts {
 
 namespace detail {
 
+/// Selects a law's constructor that skips validation: for the per-pair laws of pair_law.hpp,
+/// built in the inner loop from material constants validated once.
+struct unchecked_t {};
+
 /// The SIMD value type of detail/lanes.hpp (declared here so that the scalar laws can tell it
 /// apart without including Eigen).
 template <class Scalar>
