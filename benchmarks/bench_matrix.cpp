@@ -428,16 +428,25 @@ volatile int runtime_choice = 1;
 // =============================================================================================
 // Normal laws alone
 // =============================================================================================
-enum class law_id { jkr, hertz, hyst };
+// hyst: contacts change line at random from one pass to the next (the worst case for a
+// branch); hyst_persistent: every contact stays on its unloading/reloading line, as the contacts
+// of a packing at rest do (the realistic case: a contact changes line rarely).
+enum class law_id { jkr, hertz, hyst, hyst_persistent };
 const char* law_name(law_id id) {
-  return id == law_id::jkr ? "jkr_hooke" : id == law_id::hertz ? "dmt_hertz" : "dmt_hooke_hysteretic";
+  switch (id) {
+    case law_id::jkr: return "jkr_hooke";
+    case law_id::hertz: return "dmt_hertz";
+    case law_id::hyst: return "dmt_hooke_hysteretic";
+    case law_id::hyst_persistent: break;
+  }
+  return "dmt_hooke_hysteretic_persistent";
 }
 
 template <class S>
 struct normal_data {
   std::size_t n;
   arena<S> mem;
-  S *overlap[2], *rate, *mass, *force, *d0_hand, *d0_library, *d0_virtual, *d0_batch;
+  S *overlap[2], *rate, *mass, *force, *d0_hand, *d0_clamp, *d0_library, *d0_virtual, *d0_batch;
   normal_data(std::size_t n_, double extent, double rate_extent, std::uint64_t seed) : n(n_) {
     overlap[0] = mem.make(n);
     overlap[1] = mem.make(n);
@@ -447,6 +456,7 @@ struct normal_data {
     d0_hand = mem.make(n);
     d0_library = mem.make(n);
     d0_virtual = mem.make(n);
+    d0_clamp = mem.make(n);
     d0_batch = mem.make(n);
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -460,13 +470,13 @@ struct normal_data {
 
 template <class S>
 void bench_normal(benchmark::State& state, law_id id, std::size_t footprint) {
-  const bool hyst = id == law_id::hyst;
+  const bool hyst = id == law_id::hyst || id == law_id::hyst_persistent;
   // bytes per contact of one pass: δ, δ̇, m_eff read, N written (+ δ_0 read and written)
   const double bytes = static_cast<double>(sizeof(S)) * (hyst ? 6.0 : 4.0);
   const std::size_t n = std::max<std::size_t>(64, static_cast<std::size_t>(static_cast<double>(footprint) / bytes));
   // flops per contact (a sqrt as one): JKR 1 sqrt + 6, Hertz 1 sqrt + 6, hysteretic 13 (with
   // min/max), plus the contact test
-  const double flops = id == law_id::hyst ? 14.0 : 8.0;
+  const double flops = hyst ? 14.0 : 8.0;
   double extent = 0, rate_extent = 0;
   if (id == law_id::jkr) {
     extent = 2 * double(make_jkr<double>().equilibrium_overlap());
@@ -482,6 +492,19 @@ void bench_normal(benchmark::State& state, law_id id, std::size_t footprint) {
   const auto jkr = make_jkr<S>();
   const auto hertz = make_hertz<S>();
   const auto hy = make_hyst<S>();
+  if (id == law_id::hyst_persistent) {
+    // δ in (N_c/k_n)(0.5, 1.5), on the unloading/reloading line half-way inside the band
+    // (k'_n(δ − δ_0) = k_n δ − N_c/2), and the second pass a little further in: every contact
+    // stays on its line (the band is N_c/(k'_n − k_n) wide in δ).
+    const double k = hy.loading_stiffness(), kp = hy.unloading_stiffness(), nc = hy.adhesion();
+    for (std::size_t i = 0; i < c.n; ++i) {
+      const double d = nc / k * (0.5 + double(c.overlap[0][i]) / extent);
+      c.overlap[0][i] = static_cast<S>(d);
+      c.overlap[1][i] = static_cast<S>(d + 0.1 * nc / (kp - k));
+      const S d0 = static_cast<S>(d - (k * d - nc / 2) / kp);
+      for (S* h : {c.d0_hand, c.d0_clamp, c.d0_library, c.d0_virtual, c.d0_batch}) h[i] = d0;
+    }
+  }
   std::vector<variant> v;
   // hand-written: the textbook formulas with plain locals
   if (id == law_id::jkr) {
@@ -519,18 +542,45 @@ void bench_normal(benchmark::State& state, law_id id, std::size_t footprint) {
                    benchmark::ClobberMemory();
                  }});
   } else {
+    // hand-written: the law's formula (the line chosen on the forces), branching as a host
+    // would write it
     v.push_back({"hand", [&c, k = hy.loading_stiffness(), kp = hy.unloading_stiffness(), nc = hy.adhesion(),
                           g = hy.damping()](std::size_t t) {
                    const S* d = c.overlap[t & 1u];
-                   const S slope = S(1) - k / kp, shift = nc / kp;
+                   const S slope = (kp - k) / kp, shift = nc / kp;
                    for (std::size_t i = 0; i < c.n; ++i) {
                      if (!(d[i] > S(0))) {
                        c.d0_hand[i] = S(0);
                        c.force[i] = S(0);
                        continue;
                      }
-                     const S load = k * d[i], unload = kp * (d[i] - c.d0_hand[i]);
-                     c.d0_hand[i] = std::min(std::max(c.d0_hand[i], slope * d[i]), slope * d[i] + shift);
+                     const S load = k * d[i], unload = kp * (d[i] - c.d0_hand[i]), adh = load - nc;
+                     S el = unload;
+                     if (unload >= load) {
+                       c.d0_hand[i] = slope * d[i];
+                       el = load;
+                     } else if (unload <= adh) {
+                       c.d0_hand[i] = slope * d[i] + shift;
+                       el = adh;
+                     }
+                     c.force[i] = el + c.mass[i] * g * c.rate[i];
+                   }
+                   benchmark::ClobberMemory();
+                 }});
+    // hand-written, branch-free: δ_0 clamped instead of the line chosen (the same in exact
+    // arithmetic, not at rounding ties): what min/max cost without a choice of line
+    v.push_back({"hand_clamp", [&c, k = hy.loading_stiffness(), kp = hy.unloading_stiffness(), nc = hy.adhesion(),
+                                g = hy.damping()](std::size_t t) {
+                   const S* d = c.overlap[t & 1u];
+                   const S slope = S(1) - k / kp, shift = nc / kp;
+                   for (std::size_t i = 0; i < c.n; ++i) {
+                     if (!(d[i] > S(0))) {
+                       c.d0_clamp[i] = S(0);
+                       c.force[i] = S(0);
+                       continue;
+                     }
+                     const S load = k * d[i], unload = kp * (d[i] - c.d0_clamp[i]);
+                     c.d0_clamp[i] = std::min(std::max(c.d0_clamp[i], slope * d[i]), slope * d[i] + shift);
                      c.force[i] = std::min(std::max(unload, load - nc), load) + c.mass[i] * g * c.rate[i];
                    }
                    benchmark::ClobberMemory();
@@ -688,7 +738,7 @@ struct contact_data {
   }
 };
 
-/// The parameters of the composed parts: k_t = (2/7) k_n, γ_t = γ_n, μ = 0.5 (PHYSICS.md §5b);
+/// The parameters of the composed parts: k_t = (2/7) k_n, γ_t = γ_n, μ = 0.5 (docs/contact.md);
 /// rolling k_r = k_t, γ_r = 0.1, μ_r = 0.1; twisting k_tw = 0.01 k_t, γ_tw = 1e-3, μ_tw = 0.01.
 template <class S, int Dim>
 struct composition_parameters {
@@ -1028,7 +1078,7 @@ void register_scalar() {
   const std::string s = scalar_name<S>();
   for (const level& l : levels) {
     const std::size_t fp = l.bytes;
-    for (law_id id : {law_id::jkr, law_id::hertz, law_id::hyst})
+    for (law_id id : {law_id::jkr, law_id::hertz, law_id::hyst, law_id::hyst_persistent})
       benchmark::RegisterBenchmark(
           ("law/" + std::string(law_name(id)) + "/" + s + "/" + l.name).c_str(),
           [id, fp](benchmark::State& st) { bench_normal<S>(st, id, fp); })

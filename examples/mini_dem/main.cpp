@@ -31,7 +31,7 @@ struct options {
   double unloading_ratio = 2;      // k'_n/k_n (SI Fig. S6)
   double adhesion = 10;            // N_c [mg]
   double quality = 0.94;           // Q (SI Fig. S6)
-  double friction = 0.5;           // μ (PHYSICS.md §5b)
+  double friction = 0.5;           // μ (docs/contact.md, "Tangential friction")
   double duration = 200;           // [sqrt(d/g)]
   double average_from = 100;       // start of the averaging window
   double sample_every = 0.05;      // time between snapshots (dense: σ is noisy)
@@ -175,7 +175,7 @@ int run(const options& o, const Contact& contact, double time_step) {
 }
 
 /// The contact of the run: the chosen normal law + Cundall–Strack friction with k_t = (2/7) k_n,
-/// γ_t = γ_n (PHYSICS.md §5b). dt is the law's recommended step for the lightest grain.
+/// γ_t = γ_n (docs/contact.md, "Tangential friction"). dt is the law's recommended step for the lightest grain.
 template <int Dim>
 int run_with_law(const options& o) {
   const double m = 1;  // the mean grain's mass, which Q refers to

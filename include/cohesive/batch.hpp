@@ -318,7 +318,7 @@ COHESIVE_INLINE mask_of<lanes<typename Contact::scalar_type>> lane_spring_contac
     torque_j[q] = keep(on, torque_j[q]);
   }
   normal_force = keep(on, n.total);
-  return rare & on;
+  return rare && on;
 }
 
 /// A contact_result into arrays at index i. `Vectors` indexes as Scalar* [k] or Scalar [k][n].

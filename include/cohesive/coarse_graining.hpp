@@ -1,5 +1,5 @@
 // cohesive/coarse_graining.hpp: coarse-grained stress, solid fraction and velocity profiles in
-// bins (seed SI 3, SI Eq. 3).
+// bins (SI 3, SI Eq. 3).
 //
 //   σ = (1/V) Σ_contacts F_ij ⊗ x_ij + (1/V) Σ_particles m_p (c_p − v)(c_p − v)       (SI Eq. 3)
 // with F_ij the force on i from j, x_ij = x_i − x_j the branch vector, c_p the particle velocity,

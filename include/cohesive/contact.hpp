@@ -1,6 +1,6 @@
 // cohesive/contact.hpp: a whole contact, composed at compile time from its parts.
 //
-//   contact<Normal, Tangential = none, Rolling = none, Twisting = none>
+//   contact<Normal, Tangential = no_part, Rolling = no_part, Twisting = no_part>
 //
 // evaluates, for a contact_geometry (geometry.hpp) and a time step dt, in this fixed order:
 //   1. the normal law: N = N_el + N_damp (positive repulsive), force N n on i;
@@ -8,9 +8,14 @@
 //      torque −a_i n × F_t on i and −a_j n × F_t on j;
 //   3. the rolling part: torque R_eff n × F_r on i and its opposite on j (no force);
 //   4. the twisting part (3D): torque M n on i and −M n on j.
-// The force on j is the opposite of the force on i. Where the normal law is not engaged
-// (normal_law.hpp: δ ≤ 0 for the paper's laws) it returns zeros and resets every part's history. Parts that are `none` cost no bytes in `history_type` (empty-base optimisation: each
-// part's history is a distinct base, empty ones take no room) and no instructions.
+// The force on j is the opposite of the force on i.
+//
+// Where the normal law is not engaged (normal_law.hpp: δ ≤ 0 for the paper's laws), it returns
+// zeros and resets every part's history. While it is engaged, the parts act, also beyond contact
+// for a law that holds its contact in tension below δ = 0.
+//
+// Parts that are `no_part` cost no bytes in `history_type` (empty-base optimisation: each part's
+// history is a distinct base, empty ones take no room) and no instructions.
 // `evaluate(g, dt, h, power)` also fills the power dissipated by each mechanism this step; the
 // overload without it computes none of that.
 #pragma once
@@ -25,9 +30,11 @@
 namespace cohesive {
 
 /// The part a scene does not use.
-struct none {
+struct no_part {
   struct history_type {};
 };
+/// The former name of no_part, kept for the 0.x releases.
+using none = no_part;
 
 /// Force on i and torques on i and j of one contact (the force on j is −force).
 template <class Scalar, int Dim>
@@ -39,7 +46,7 @@ struct contact_result {
 };
 
 /// Power dissipated in one contact during one step, by mechanism (>= 0 up to the time
-/// discretisation; lammps#4666 asked for this).
+/// discretisation).
 template <class Scalar>
 struct power_breakdown {
   Scalar normal_damping = Scalar(0);  ///< N_damp δ̇
@@ -53,7 +60,7 @@ struct power_breakdown {
 namespace detail {
 
 template <class Part>
-constexpr bool is_none = std::is_same<Part, none>::value;
+constexpr bool is_none = std::is_same<Part, no_part>::value;
 
 /// One part's history inside the aggregate. A non-empty history is a member; an empty one is an
 /// empty base distinct for each slot, so that it takes no bytes (C++17 has no
@@ -73,7 +80,7 @@ struct history_slot<Slot, History, true> {
 template <class Part>
 struct part_dimension { static constexpr int value = Part::dimension; };
 template <>
-struct part_dimension<none> { static constexpr int value = 0; };
+struct part_dimension<no_part> { static constexpr int value = 0; };
 
 template <class Law, class = void>
 struct has_hysteresis_power : std::false_type {};
@@ -85,7 +92,8 @@ struct has_hysteresis_power<
 
 }  // namespace detail
 
-template <class Normal, class Tangential = none, class Rolling = none, class Twisting = none>
+template <class Normal, class Tangential = no_part, class Rolling = no_part,
+          class Twisting = no_part>
 class contact {
  public:
   using scalar_type = typename Normal::scalar_type;

@@ -1,10 +1,10 @@
-// cohesive/dmt_hertz.hpp: the Hertzian-DMT normal law (seed SI 1, SI Eq. 1).
+// cohesive/dmt_hertz.hpp: the Hertzian-DMT normal law (SI 1, SI Eq. 1).
 //
 //   N(δ, δ̇) = k_n δ^{3/2} − N_c + m_eff γ_n sqrt(δ) δ̇     for δ > 0,   N = 0 for δ ≤ 0.
 //
 // The adhesion N_c switches on at first touch and off at separation. k_n has units
 // force/length^{3/2}. Signs (docs/conventions.md): δ > 0 in contact, δ̇ > 0 approaching, N > 0
-// repulsive; the seed's Eq. 1 is written for the same δ with the same sign of the elastic part.
+// repulsive; SI Eq. 1 is written for the same δ with the same sign of the elastic part.
 //
 // Closed forms (derived in ../docs/models.md, checked numerically in tests/):
 //   equilibrium      δ_eq = (N_c / k_n)^{2/3}                    (SI 1)
@@ -109,7 +109,12 @@ class dmt_hertz {
                      detail::unchecked_t{});
   }
 
-  /// The same law for one R*, validated.
+  /// The same law for one R*, validated (the name every law of this library shares).
+  static dmt_hertz from_material(const material& m, Scalar effective_radius) {
+    return from_material(m.effective_modulus, effective_radius, m.energy,
+                         m.viscoelastic_coefficient);
+  }
+  /// The same, from the fields.
   static dmt_hertz from_material(Scalar effective_modulus, Scalar effective_radius,
                                  surface_energy<Scalar> energy,
                                  Scalar viscoelastic_coefficient = Scalar(0)) {

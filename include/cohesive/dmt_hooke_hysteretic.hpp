@@ -1,4 +1,4 @@
-// cohesive/dmt_hooke_hysteretic.hpp: the hysteretic Hookean-DMT normal law (seed SI 2, SI Eq. 2).
+// cohesive/dmt_hooke_hysteretic.hpp: the hysteretic Hookean-DMT normal law (SI 2, SI Eq. 2).
 //
 // Three lines in the (δ, N) plane, N > 0 repulsive (docs/conventions.md):
 //   loading               N = k_n δ
@@ -9,7 +9,7 @@
 // and the history δ_0 moves only when a bound is active, so that the force stays continuous:
 //   on the loading line   δ_0 = (1 − k_n/k'_n) δ            (δ is the new δ_max)
 //   on the adhesive line  δ_0 = (1 − k_n/k'_n) δ + N_c/k'_n (δ is the new δ_min)
-// which are the seed's two δ_eq expressions (SI 2). Fresh contact: δ_0 = 0, on the loading
+// which are SI 2's two δ_eq expressions (SI 2). Fresh contact: δ_0 = 0, on the loading
 // line. At δ ≤ 0 the contact is lost: force 0, history erased. Viscous damping m_eff γ_n δ̇ on top.
 //
 // SI Eq. 2 as printed cannot be read literally: its middle case asks for
@@ -131,7 +131,12 @@ class dmt_hooke_hysteretic {
                                 detail::unchecked_t{});
   }
 
-  /// The same law for one R*, validated: N_c = 4πγR*.
+  /// The same law for one R*, validated (the name every law of this library shares).
+  static dmt_hooke_hysteretic from_material(const material& m, Scalar effective_radius) {
+    return from_surface_energy(m.loading_stiffness, m.unloading_stiffness, effective_radius,
+                               m.energy, m.damping);
+  }
+  /// The same, from the fields: N_c = 4πγR*.
   static dmt_hooke_hysteretic from_surface_energy(Scalar loading_stiffness,
                                                   Scalar unloading_stiffness,
                                                   Scalar effective_radius,
@@ -364,7 +369,7 @@ class dmt_hooke_hysteretic {
     const V on_line = V(offset_slope_) * overlap;         // δ_0 of the line through k_n δ
     if constexpr (detail::is_lanes<V>::value) {
       const auto on_loading = loading <= unloading;
-      const auto on_adhesive = (!on_loading) & (unloading <= adhesive);
+      const auto on_adhesive = !on_loading && unloading <= adhesive;
       h.unloading_offset = select(on_loading, on_line,
                                   select(on_adhesive, on_line + V(offset_shift_), h.unloading_offset));
       return min(max(unloading, adhesive), loading);

@@ -1,4 +1,4 @@
-// cohesive/exponent_fit.hpp: the search for the exponents of N_c^eff (seed SI 4, Fig. S3; SI 6).
+// cohesive/exponent_fit.hpp: the search for the exponents of N_c^eff (SI 4, Fig. S3; SI 6).
 //
 // Given flow records (N_c, k_n, Q, d, and two observables, e.g. the free-surface velocity v^s and
 // the plug thickness h_c), each (a, b) of a grid defines x = N_c^eff(a, b) = N_c (N_c/(k_n d^c))^a

@@ -104,7 +104,7 @@ COHESIVE_HD COHESIVE_INLINE V harmonic_finite(const V& a, const V& b) noexcept {
 /// Where x is +∞ (a positive number that x − x does not cancel).
 template <class V>
 COHESIVE_HD COHESIVE_INLINE auto positive_infinite(const V& x) noexcept {
-  return (V(0) < x) & !(x - x == V(0));
+  return V(0) < x && !(x - x == V(0));
 }
 
 /// harmonic_finite, where an infinite b (or a) gives the other one (a wall, a frozen grain).
@@ -189,11 +189,11 @@ COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(
   V sum = d[0] * d[0];
   for (int q = 1; q < Dim; ++q) sum = sum + d[q] * d[q];
   const mask_of<V> in_range =
-      (V(square_range<S>::tiny()) < sum) & (sum < V(square_range<S>::huge()));
+      V(square_range<S>::tiny()) < sum && sum < V(square_range<S>::huge());
   V r = sqrt(sum);
   const V inverse = V(1) / r;  // one division for all components
   for (int q = 0; q < Dim; ++q) g.normal[q] = d[q] * inverse;
-  mask_of<V> rare = (!in_range) | positive_infinite(mass_i) | positive_infinite(mass_j);
+  mask_of<V> rare = !in_range || positive_infinite(mass_i) || positive_infinite(mass_j);
   if constexpr (!is_lanes<V>::value) {
     if (!in_range) {  // |d|² under- or overflowed: the scaled norm (math.hpp)
       const Eigen::Map<const vector> dm(d);

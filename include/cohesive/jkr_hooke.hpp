@@ -3,8 +3,8 @@
 //   N(δ, δ̇) = k_n δ − sqrt(4 N_c k_n δ) + m_eff γ_n δ̇     for δ > 0,   N = 0 for δ ≤ 0.
 //
 // Signs and units (docs/conventions.md): δ = R_i + R_j − |x_i − x_j| > 0 in contact; δ̇ = dδ/dt
-// > 0 while approaching; N > 0 is repulsive, adhesion makes it negative. (The seed's Eq. 2
-// writes forces with the opposite sign.) Units are the caller's.
+// > 0 while approaching; N > 0 is repulsive, adhesion makes it negative. (SI Eq. 2 writes
+// forces with the opposite sign.) Units are the caller's.
 //
 // Closed forms (derived in ../docs/models.md, checked numerically in tests/):
 //   pull-off force   N_c (largest tension), at δ = N_c / k_n
@@ -109,7 +109,11 @@ class jkr_hooke {
                      detail::unchecked_t{});
   }
 
-  /// The same law for one R*, validated: N_c = 3πγR*.
+  /// The same law for one R*, validated (the name every law of this library shares).
+  static jkr_hooke from_material(const material& m, Scalar effective_radius) {
+    return from_surface_energy(m.stiffness, effective_radius, m.energy, m.damping);
+  }
+  /// The same, from the fields: N_c = 3πγR*.
   static jkr_hooke from_surface_energy(Scalar stiffness, Scalar effective_radius,
                                        surface_energy<Scalar> energy, Scalar damping = Scalar(0)) {
     detail::throw_if_invalid(

@@ -1,5 +1,5 @@
 // cohesive/rheology.hpp: the μ(I) law and the cohesive μ(C^eff, I) law of Berger et al. as fitted
-// in the seed (SI 8, SI Eq. 5).
+// in the paper's Supplementary Information (SI 8, SI Eq. 5).
 //
 //   μ(0, I)      = μ_s + (μ_m − μ_s) / (1 + I_0 / I)                           (SI 8)
 //   μ(C^eff, I)  = μ(0, I) + 1.31 C^eff / (1 − β ln(1 − I / (1 + α C^eff)^{1/2}))   (SI Eq. 5)

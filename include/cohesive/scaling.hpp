@@ -1,4 +1,4 @@
-// cohesive/scaling.hpp: the dimensionless numbers of cohesive flows (main text Eq. 2; seed SI 4,
+// cohesive/scaling.hpp: the dimensionless numbers of cohesive flows (main text Eq. 2; SI 4,
 // SI 6 Eq. 4).
 //
 //   dynamic effective adhesion   N_c^eff = N_c (N_c / (k_n d^c))^a Q^{−b}
@@ -8,7 +8,7 @@
 //   inertial number              I = γ̇ d / sqrt(P/ρ)
 // d is the particle DIAMETER, Q the law's quality factor for two particles of mass m each
 // (jkr_hooke/dmt_hertz::quality_factor). The exponent a follows from the sticking energy
-// (PHYSICS.md §5), b is a fit of the flow collapse: both are parameters, the paper's values the
+// (docs/analysis.md, "Why a and not b"), b is a fit of the flow collapse: both are parameters, the paper's values the
 // defaults. Undamped laws (Q = +∞) give N_c^eff = 0 for b > 0. The hysteretic law has no such
 // scaling in the paper (SI 7: its dissipation depends on k'_n/k_n as well).
 // Every function throws cohesive::invalid_parameter for a non-positive or non-finite diameter,

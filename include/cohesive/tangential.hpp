@@ -13,9 +13,9 @@
 //      limit that stretches the spring far beyond μ F_n,crit/k_t, energy no work put in, which
 //      it gives back later: oblique collisions then gained energy in tests/unit/
 //      test_contact_collision.cpp. Our rule never stores more than the trial stretch.)
-// F_n,crit follows the Coulomb rule of coulomb.hpp (default Thornton's |N_el + 2 N_c|, PHYSICS.md
-// §5b). Damping follows the normal laws' convention: γ_t is a rate, the dashpot force m_eff γ_t v_t.
-// Defaults (PHYSICS.md §5b): μ = 0.5 and, for the Hookean laws, k_t = (2/7) k_n, γ_t = γ_n.
+// F_n,crit follows the Coulomb rule of coulomb.hpp (default Thornton's |N_el + 2 N_c|; docs/contact.md,
+// "Coulomb limits"). Damping follows the normal laws' convention: γ_t is a rate, the dashpot force m_eff γ_t v_t.
+// Defaults (docs/contact.md, "Tangential friction"): μ = 0.5 and, for the Hookean laws, k_t = (2/7) k_n, γ_t = γ_n.
 // The history is reset when the contact is lost (δ ≤ 0; done by `contact`).
 //
 // viscous_coulomb (LAMMPS `tangential linear_nohistory`): F_t = −min(m_eff γ_t |v_t|, μ F_n,crit)
@@ -63,7 +63,7 @@ class cundall_strack {
       : cundall_strack(params{stiffness, damping, friction, limit}) {}
 
   /// k_t = (2/7) k_n and γ_t = γ_n for a Hookean normal law with `stiffness()` and `damping()`
-  /// (equal normal and tangential periods for solid spheres; PHYSICS.md §5b).
+  /// (equal normal and tangential periods for solid spheres; docs/contact.md).
   template <class HookeanLaw>
   static cundall_strack matching(const HookeanLaw& normal, Scalar friction = Scalar(0.5),
                                  coulomb_limit limit = coulomb_limit::thornton) {

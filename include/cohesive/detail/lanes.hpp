@@ -99,10 +99,12 @@ struct lane_mask {
   using packet = typename packet_info<Scalar>::packet;
   packet bits;
 
-  friend lane_mask operator&(const lane_mask& a, const lane_mask& b) noexcept {
+  // && and || so that a kernel reads the same for a bool and for lanes; on lanes both sides are
+  // evaluated (there is nothing to short-circuit lane by lane).
+  friend lane_mask operator&&(const lane_mask& a, const lane_mask& b) noexcept {
     return {Eigen::internal::pand(a.bits, b.bits)};
   }
-  friend lane_mask operator|(const lane_mask& a, const lane_mask& b) noexcept {
+  friend lane_mask operator||(const lane_mask& a, const lane_mask& b) noexcept {
     return {Eigen::internal::por(a.bits, b.bits)};
   }
   friend lane_mask operator!(const lane_mask& a) noexcept {

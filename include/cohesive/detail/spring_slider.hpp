@@ -39,7 +39,7 @@ COHESIVE_HD COHESIVE_INLINE V dot(const V (&a)[Dim], const V (&b)[Dim]) noexcept
 template <int Dim, class V>
 COHESIVE_HD COHESIVE_INLINE auto all_zero(const V (&a)[Dim]) noexcept {
   auto z = a[0] == V(0);
-  for (int k = 1; k < Dim; ++k) z = z & (a[k] == V(0));
+  for (int k = 1; k < Dim; ++k) z = z && a[k] == V(0);
   return z;
 }
 
@@ -66,11 +66,11 @@ COHESIVE_HD COHESIVE_INLINE mask_of<V> spring_slider_step(const V& k, const V& c
     p[q] = xi[q] - along * n[q];
   }
   const V old2 = dot<Dim>(old, old), new2 = dot<Dim>(p, p);
-  const mask_of<V> rotated = (old2 < huge) & (tiny < new2) & (old2 / new2 < huge);
+  const mask_of<V> rotated = old2 < huge && tiny < new2 && old2 / new2 < huge;
   const V rescale = when(rotated, [&] { return sqrt(old2 / new2); }, V(0));
   for (int q = 0; q < Dim; ++q) xi[q] = p[q] * rescale;
   if constexpr (lanes) {
-    rare = rare | !(rotated | all_zero<Dim>(p));  // (p = 0 exactly: ξ = 0, as the scaled form)
+    rare = rare || !(rotated || all_zero<Dim>(p));  // (p = 0 exactly: ξ = 0, as the scaled form)
   } else if (!rotated) {
     map into_plane(xi);
     into_plane = rotate_into_plane_scaled(vector(map(old)), vector(map(p)));
@@ -83,29 +83,29 @@ COHESIVE_HD COHESIVE_INLINE mask_of<V> spring_slider_step(const V& k, const V& c
   }
   // 4. the slider: compare squares, and scale by F_max/|F| where it slips
   const V sum = dot<Dim>(f, f), f_max2 = f_max * f_max;
-  const mask_of<V> common = (tiny < sum) & (sum < huge) & (f_max2 < huge) &
-                            ((tiny < f_max2) | (f_max == V(0)));
-  mask_of<V> slip = common & (f_max2 < sum);
+  const mask_of<V> common =
+      tiny < sum && sum < huge && f_max2 < huge && (tiny < f_max2 || f_max == V(0));
+  mask_of<V> slip = common && f_max2 < sum;
   if constexpr (lanes) {
-    rare = rare | !(common | all_zero<Dim>(f));  // (F = 0 exactly: no slip)
+    rare = rare || !(common || all_zero<Dim>(f));  // (F = 0 exactly: no slip)
   } else if (!common) {
     map force(f);
     slip = coulomb_cap_scaled(force, f_max);  // scales F itself where it slips
   }
-  const mask_of<V> scaled_here = slip & common;
+  const mask_of<V> scaled_here = slip && common;
   const V f_scale = when(scaled_here, [&] { return f_max / sqrt(sum); }, V(1));
   for (int q = 0; q < Dim; ++q) f[q] = f[q] * f_scale;
   // The spring keeps at most what the slider transmits, and never more than its trial stretch
   // (so that it cannot store energy that no work put in).
   if (lanes || any(slip)) {
     const V xi2 = dot<Dim>(xi, xi);
-    const mask_of<V> plain = (tiny < xi2) & (xi2 < huge);
+    const mask_of<V> plain = tiny < xi2 && xi2 < huge;
     const V spring = k * sqrt(xi2);
     const mask_of<V> finite = spring - spring == V(0);
     if constexpr (lanes) {
-      const V shrink = select(slip & plain & finite & (f_max < spring), f_max / spring, V(1));
+      const V shrink = select(slip && plain && finite && f_max < spring, f_max / spring, V(1));
       for (int q = 0; q < Dim; ++q) xi[q] = xi[q] * shrink;
-      rare = rare | (slip & !(plain & finite) & !all_zero<Dim>(xi));
+      rare = rare || (slip && !(plain && finite) && !all_zero<Dim>(xi));
     } else {
       map spring_vector(xi);
       const S spring_force = plain ? spring : k * stable_norm(vector(spring_vector));
