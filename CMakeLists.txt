@@ -6,7 +6,11 @@
 # Nothing here sets global flags or CMAKE_CXX_STANDARD: the targets require C++17 through
 # target_compile_features and a consumer may ask for more.
 cmake_minimum_required(VERSION 3.16...3.28)
-project(cohesive VERSION 0.1.0 DESCRIPTION "Contact laws for cohesive granular media"
+# One source of truth for the version: COHESIVE_VERSION_STRING in config.hpp.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/cohesive/config.hpp" cohesive_version_line
+     REGEX "^#define COHESIVE_VERSION_STRING \"[0-9]+\\.[0-9]+\\.[0-9]+\"")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" cohesive_version "${cohesive_version_line}")
+project(cohesive VERSION ${cohesive_version} DESCRIPTION "Contact laws for cohesive granular media"
         LANGUAGES CXX)
 
 if(NOT DEFINED PROJECT_IS_TOP_LEVEL)  # CMake < 3.21

@@ -508,14 +508,31 @@ void bench_normal(benchmark::State& state, law_id id, std::size_t footprint) {
   std::vector<variant> v;
   // hand-written: the textbook formulas with plain locals
   if (id == law_id::jkr) {
-    v.push_back({"hand", [&c, k = jkr.stiffness(), nc = jkr.adhesion(), g = jkr.damping()](std::size_t t) {
+    // hand-written: the law's formula, N_el = 2 s (½ k_n s − sqrt(N_c k_n)) with s = sqrt(δ) (the
+    // factored form that cannot overflow, jkr_hooke.hpp)
+    v.push_back({"hand", [&c, k = jkr.stiffness(), r = std::sqrt(jkr.adhesion()) * std::sqrt(jkr.stiffness()),
+                          g = jkr.damping()](std::size_t t) {
+                   const S* d = c.overlap[t & 1u];
+                   for (std::size_t i = 0; i < c.n; ++i) {
+                     if (!(d[i] > S(0))) {
+                       c.force[i] = S(0);
+                       continue;
+                     }
+                     const S s = std::sqrt(d[i]);
+                     c.force[i] = S(2) * (s * (k * s / S(2) - r)) + c.mass[i] * g * c.rate[i];
+                   }
+                   benchmark::ClobberMemory();
+                 }});
+    // hand-written, the textbook form k_n δ − sqrt(4 N_c k_n δ) (which overflows for large N_c k_n δ)
+    v.push_back({"hand_textbook", [&c, k = jkr.stiffness(), nc = jkr.adhesion(), g = jkr.damping()](std::size_t t) {
                    const S* d = c.overlap[t & 1u];
                    for (std::size_t i = 0; i < c.n; ++i)
                      c.force[i] = d[i] > S(0) ? k * d[i] - std::sqrt(S(4) * nc * k * d[i]) + c.mass[i] * g * c.rate[i] : S(0);
                    benchmark::ClobberMemory();
                  }});
-    v.push_back({"library", [&c, law = jkr](std::size_t t) {
+    v.push_back({"library", [&c, shared = jkr](std::size_t t) {
                    const S* d = c.overlap[t & 1u];
+                   const auto law = shared;  // a local copy, as a host's loop would hold it
                    for (std::size_t i = 0; i < c.n; ++i) c.force[i] = law.force(d[i], c.rate[i], c.mass[i]);
                    benchmark::ClobberMemory();
                  }});
@@ -532,8 +549,9 @@ void bench_normal(benchmark::State& state, law_id id, std::size_t footprint) {
                    }
                    benchmark::ClobberMemory();
                  }});
-    v.push_back({"library", [&c, law = hertz](std::size_t t) {
+    v.push_back({"library", [&c, shared = hertz](std::size_t t) {
                    const S* d = c.overlap[t & 1u];
+                   const auto law = shared;  // a local copy, as a host's loop would hold it
                    for (std::size_t i = 0; i < c.n; ++i) c.force[i] = law.force(d[i], c.rate[i], c.mass[i]);
                    benchmark::ClobberMemory();
                  }});
@@ -585,9 +603,10 @@ void bench_normal(benchmark::State& state, law_id id, std::size_t footprint) {
                    }
                    benchmark::ClobberMemory();
                  }});
-    v.push_back({"library", [&c, law = hy](std::size_t t) {
+    v.push_back({"library", [&c, shared = hy](std::size_t t) {
                    using H = typename cohesive::dmt_hooke_hysteretic<S>::history_type;
                    const S* d = c.overlap[t & 1u];
+                   const auto law = shared;  // a local copy, as a host's loop would hold it
                    H* h = reinterpret_cast<H*>(c.d0_library);
                    for (std::size_t i = 0; i < c.n; ++i) c.force[i] = law.force(d[i], c.rate[i], c.mass[i], h[i]);
                    benchmark::ClobberMemory();

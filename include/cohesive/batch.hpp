@@ -26,8 +26,9 @@
 //
 // Results agree with the scalar kernels to rounding: the same operations in the same order,
 // up to the compiler's FMA contraction of the scalar code. Where the law is not engaged the
-// results are zeros and the histories fresh. A lane whose lengths under- or overflow their
-// squares goes through the scalar code, which handles them (detail/spring_slider.hpp).
+// results are zeros and the histories fresh. The spring–slider's lanes compare squared norms:
+// they agree with the scalar code wherever those squares are representable (float: lengths
+// between 1.1e-19 and 1.8e19; detail/spring_slider.hpp, docs/robustness.md).
 #pragma once
 
 #include <cstddef>
@@ -164,11 +165,14 @@ void write_history(const Source& to, std::size_t i, const typename Law::history_
 /// The normal-law loop behind every `batch_force`: lanes where the law has them, then the
 /// scalar kernel for the tail (and for everything, without lanes).
 template <class Law, class Source>
-void batch_normal_loop(const Law& law, std::size_t n, const typename Law::scalar_type* overlap,
+void batch_normal_loop(const Law& shared_law, std::size_t n, const typename Law::scalar_type* overlap,
                        const typename Law::scalar_type* overlap_rate,
                        const typename Law::scalar_type* effective_mass, const Source& history,
                        typename Law::scalar_type* force) noexcept {
   using S = typename Law::scalar_type;
+  // A local copy: the stores through `force` cannot alias it, so that its parameters stay in
+  // registers (broadcast once into lanes) instead of being reloaded for every contact.
+  const Law law = shared_law;
   std::size_t i = 0;
   if constexpr (lane_law<Law>) {
     using V = lanes<S>;
@@ -290,7 +294,7 @@ constexpr bool lane_contact = [] {
 template <class Contact, int Dim>
 COHESIVE_INLINE mask_of<lanes<typename Contact::scalar_type>> lane_spring_contact(
     const Contact& c, const lanes<typename Contact::scalar_type>& dt,
-    const geometry_arrays<lanes<typename Contact::scalar_type>, Dim>& g,
+    const lane_geometry<typename Contact::scalar_type, Dim>& g,
     typename Contact::normal_type::template history_of<lanes<typename Contact::scalar_type>>& hn,
     lanes<typename Contact::scalar_type> (&xi)[Dim],
     lanes<typename Contact::scalar_type> (&force)[Dim],
@@ -298,24 +302,35 @@ COHESIVE_INLINE mask_of<lanes<typename Contact::scalar_type>> lane_spring_contac
     lanes<typename Contact::scalar_type> (&torque_j)[angular_components<Dim>],
     lanes<typename Contact::scalar_type>& normal_force) noexcept {
   using V = lanes<typename Contact::scalar_type>;
-  constexpr int A = angular_components<Dim>;
   const auto on = engaged(c.normal(), g.overlap, hn);
   const normal_force_parts<V> n =
       c.normal().force_parts(g.overlap, g.overlap_rate, g.effective_mass, hn);
   const V limit = c.tangential().slider_limit(n.elastic, V(c.normal().adhesion()));
-  V ft[Dim];
-  const auto rare = c.tangential().step(g.normal, g.tangential_velocity, g.effective_mass, dt,
-                                        limit, xi, ft);
+  lane_vector<V, Dim> spring, ft;
+  for (int q = 0; q < Dim; ++q) spring[q] = xi[q];
+  const auto rare =
+      c.tangential().step(g.normal, g.tangential_velocity, g.effective_mass, dt, limit, spring, ft);
   for (int q = 0; q < Dim; ++q) {
     ft[q] = keep(on, ft[q]);
-    xi[q] = keep(on, xi[q]);
+    xi[q] = keep(on, spring[q]);
     force[q] = keep(on, n.total * g.normal[q]) + ft[q];
   }
-  for (int q = 0; q < A; ++q) torque_i[q] = torque_j[q] = V(0);
-  add_lever_torques<Dim>(g.normal, ft, g.arm_i, g.arm_j, torque_i, torque_j);
-  for (int q = 0; q < A; ++q) {  // (lanes out of reach may hold NaN arms)
-    torque_i[q] = keep(on, torque_i[q]);
-    torque_j[q] = keep(on, torque_j[q]);
+  // −a_i n × F_t and −a_j n × F_t (masked: the lanes out of reach may hold NaN arms)
+  std::conditional_t<Dim == 3, lane_vector<V, 3>, V> ti{}, tj{};
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) ti[q] = tj[q] = V(0);
+  } else {
+    ti = tj = V(0);
+  }
+  add_lever_torques(g.normal, ft, g.arm_i, g.arm_j, ti, tj);
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) {
+      torque_i[q] = keep(on, ti[q]);
+      torque_j[q] = keep(on, tj[q]);
+    }
+  } else {
+    torque_i[0] = keep(on, ti);
+    torque_j[0] = keep(on, tj);
   }
   normal_force = keep(on, n.total);
   return rare && on;
@@ -431,7 +446,7 @@ COHESIVE_INLINE bool batch_contact_lanes(
   using V = lanes<S>;
   using Normal = typename Contact::normal_type;
   constexpr int A = angular_components<Dim>;
-  geometry_arrays<V, Dim> ga;
+  lane_geometry<S, Dim> ga;
   V xi[Dim], force[Dim], ti[A], tj[A], normal_force;
   for (int k = 0; k < Dim; ++k) {
     ga.normal[k] = V::load(g.normal[k] + i);
@@ -469,7 +484,8 @@ void batch_evaluate(const Contact& c, std::size_t n,
                     typename Contact::scalar_type dt, typename Contact::history_type* h,
                     const batch_contact_result<typename Contact::scalar_type, Dim>& out) noexcept {
   static_assert(Dim == 2 || Dim == 3, "contacts are 2D or 3D");
-  for (std::size_t i = 0; i < n; ++i) detail::batch_contact_one(c, i, g, dt, h, out);
+  const Contact local = c;  // (a local copy: its parameters stay in registers, see batch_force)
+  for (std::size_t i = 0; i < n; ++i) detail::batch_contact_one(local, i, g, dt, h, out);
 }
 
 /// contact<Normal, cundall_strack>::evaluate over n contacts stored as arrays, with the
@@ -491,15 +507,17 @@ void batch_evaluate(const contact<Normal, cundall_strack<typename Normal::scalar
                                        typename Normal::scalar_type> <= 1,
                 "batch_contact_history holds a normal history of one scalar at most; pass "
                 "history_type objects otherwise");
+  const Contact local = c;  // (a local copy: its parameters stay in registers, see batch_force)
   std::size_t i = 0;
   if constexpr (detail::lane_contact<Contact>) {
     using V = detail::lanes<typename Normal::scalar_type>;
     const V step(dt);
     for (; i + V::width <= n; i += V::width)
-      if (!detail::batch_contact_lanes(c, i, g, step, h, out))
-        for (std::size_t k = i; k < i + V::width; ++k) detail::batch_contact_one(c, k, g, dt, h, out);
+      if (!detail::batch_contact_lanes(local, i, g, step, h, out))
+        for (std::size_t k = i; k < i + V::width; ++k)
+          detail::batch_contact_one(local, k, g, dt, h, out);
   }
-  for (; i < n; ++i) detail::batch_contact_one(c, i, g, dt, h, out);
+  for (; i < n; ++i) detail::batch_contact_one(local, i, g, dt, h, out);
 }
 
 }  // namespace cohesive

@@ -189,8 +189,7 @@ class contact {
       const vector_t<S, Dim> ft = tangential_.template force<Power>(
           g, dt, n.elastic, adhesion, h.history_type::tangential_slot::ref(scratch), p);
       r.force += ft;
-      detail::add_lever_torques<Dim>(g.normal.data(), ft.data(), g.arm_i, g.arm_j,
-                                     angular_data(r.torque_i), angular_data(r.torque_j));
+      detail::add_lever_torques(g.normal, ft, g.arm_i, g.arm_j, r.torque_i, r.torque_j);
     }
     // 3. rolling
     if constexpr (!detail::is_none<Rolling>) {
@@ -212,12 +211,6 @@ class contact {
       r.torque_j -= m * g.normal;
     }
     return r;
-  }
-
-  template <class Angular>
-  static COHESIVE_HD scalar_type* angular_data(Angular& a) noexcept {
-    if constexpr (std::is_same<Angular, scalar_type>::value) return &a;
-    else return a.data();
   }
 
   COHESIVE_HD void release_springs(history_type& h, scalar_type per_time,

@@ -47,6 +47,13 @@ struct hysteretic_history {
   V unloading_offset = V(0);
 };
 
+/// The history where a lane mask holds, {} elsewhere (detail::reset_where_not).
+template <class Mask, class V>
+COHESIVE_HD COHESIVE_INLINE hysteretic_history<V> keep_history(const Mask& on,
+                                                              const hysteretic_history<V>& h) noexcept {
+  return {keep(on, h.unloading_offset)};
+}
+
 template <class Scalar = double>
 class dmt_hooke_hysteretic {
  public:
@@ -162,7 +169,7 @@ class dmt_hooke_hysteretic {
     const V n = detail::when(contact, [&] {
       return update(overlap, h) + damping_kernel(overlap_rate, effective_mass);
     });
-    h.unloading_offset = detail::when(contact, [&] { return h.unloading_offset; });
+    detail::reset_where_not(contact, h);
     return n;
   }
 
@@ -177,7 +184,7 @@ class dmt_hooke_hysteretic {
       const V damp = damping_kernel(overlap_rate, effective_mass);
       return normal_force_parts<V>{el + damp, el, damp};
     });
-    h.unloading_offset = detail::when(contact, [&] { return h.unloading_offset; });
+    detail::reset_where_not(contact, h);
     return n;
   }
 
@@ -366,20 +373,21 @@ class dmt_hooke_hysteretic {
     const V loading = V(p_.loading_stiffness) * overlap;  // k_n δ
     const V adhesive = loading - V(p_.adhesion);          // k_n δ − N_c
     const V unloading = V(p_.unloading_stiffness) * (overlap - h.unloading_offset);
-    const V on_line = V(offset_slope_) * overlap;         // δ_0 of the line through k_n δ
+    const auto on_line = [&] { return V(offset_slope_) * overlap; };  // δ_0 of the line through k_n δ
     if constexpr (detail::is_lanes<V>::value) {
+      const V line = on_line();
       const auto on_loading = loading <= unloading;
       const auto on_adhesive = !on_loading && unloading <= adhesive;
-      h.unloading_offset = select(on_loading, on_line,
-                                  select(on_adhesive, on_line + V(offset_shift_), h.unloading_offset));
+      h.unloading_offset = select(on_loading, line,
+                                  select(on_adhesive, line + V(offset_shift_), h.unloading_offset));
       return min(max(unloading, adhesive), loading);
     } else {
       if (unloading >= loading) {
-        h.unloading_offset = on_line;
+        h.unloading_offset = on_line();
         return loading;
       }
       if (unloading <= adhesive) {
-        h.unloading_offset = on_line + offset_shift_;
+        h.unloading_offset = on_line() + offset_shift_;
         return adhesive;
       }
       return unloading;

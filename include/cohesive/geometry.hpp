@@ -67,29 +67,26 @@ namespace detail {
 
 using cohesive::zero_angular;
 
-/// The torques of a force F on i applied at the contact point (contact.hpp, step 2):
-/// −a_i n × F added to torque_i and −a_j n × F to torque_j (3 components in 3D, 1 in 2D).
-/// V is the scalar or a lane type.
-template <int Dim, class V>
-COHESIVE_HD COHESIVE_INLINE void add_lever_torques(const V* n, const V* f, const V& arm_i,
-                                                   const V& arm_j, V* torque_i,
-                                                   V* torque_j) noexcept {
-  if constexpr (Dim == 3) {
-    const V nxf[3] = {n[1] * f[2] - n[2] * f[1], n[2] * f[0] - n[0] * f[2],
-                      n[0] * f[1] - n[1] * f[0]};
-    for (int q = 0; q < 3; ++q) {
-      torque_i[q] = torque_i[q] - arm_i * nxf[q];
-      torque_j[q] = torque_j[q] - arm_j * nxf[q];
-    }
-  } else {
-    const V nxf = n[0] * f[1] - n[1] * f[0];
-    torque_i[0] = torque_i[0] - arm_i * nxf;
-    torque_j[0] = torque_j[0] - arm_j * nxf;
-  }
-}
 /// Dim == 3 ? 3 : 1: the components of an angular velocity or a torque.
 template <int Dim>
 constexpr int angular_components = Dim == 3 ? 3 : 1;
+
+template <class V, int Dim>
+struct vector_of<V, Dim, false> {
+  using type = Eigen::Matrix<V, Dim, 1>;
+};
+
+/// The torques of a force F on i applied at the contact point (contact.hpp, step 2):
+/// −a_i n × F added to torque_i and −a_j n × F to torque_j (3-vectors in 3D, scalars in 2D).
+/// Any vector type with `cross` (Eigen's or lanes.hpp's lane_vector).
+template <class Vector, class Arm, class Angular>
+COHESIVE_HD COHESIVE_INLINE void add_lever_torques(const Vector& n, const Vector& f,
+                                                   const Arm& arm_i, const Arm& arm_j,
+                                                   Angular& torque_i, Angular& torque_j) noexcept {
+  const Angular nxf = cross(n, f);
+  torque_i -= arm_i * nxf;
+  torque_j -= arm_j * nxf;
+}
 
 /// 1/(1/a + 1/b) for finite a, b > 0, with one division: lo·(hi/(lo + hi)), lo the smaller
 /// (symmetric in a and b bit for bit; hi/(lo + hi) ≤ 1: nothing overflows unless lo + hi does).
@@ -137,73 +134,42 @@ struct contact_geometry {
 
 namespace detail {
 
-/// contact_geometry on a value type V (the scalar, or lanes in the batch drivers), vectors as
-/// component arrays.
-template <class V, int Dim>
-struct geometry_arrays {
-  static constexpr int A = angular_components<Dim>;
-  V normal[Dim];
+/// contact_geometry's fields on a value type V with its vector and angular types: for lanes
+/// (lanes.hpp's lane_geometry); for a scalar the kernels use contact_geometry itself.
+template <class V, class Vector, class Angular>
+struct basic_geometry {
+  Vector normal;
   V overlap, overlap_rate;
-  V tangential_velocity[Dim];
-  V relative_rotation[A];
+  Vector tangential_velocity;
+  Angular relative_rotation;
   V arm_i, arm_j, effective_radius, effective_mass;
 };
 
-/// The scalar arrays as a contact_geometry.
-template <class Scalar, int Dim>
-COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> to_geometry(
-    const geometry_arrays<Scalar, Dim>& a) noexcept {
-  contact_geometry<Scalar, Dim> g;
-  for (int q = 0; q < Dim; ++q) {
-    g.normal[q] = a.normal[q];
-    g.tangential_velocity[q] = a.tangential_velocity[q];
-  }
-  if constexpr (Dim == 3) {
-    for (int q = 0; q < 3; ++q) g.relative_rotation[q] = a.relative_rotation[q];
-  } else {
-    g.relative_rotation = a.relative_rotation[0];
-  }
-  g.overlap = a.overlap;
-  g.overlap_rate = a.overlap_rate;
-  g.arm_i = a.arm_i;
-  g.arm_j = a.arm_j;
-  g.effective_radius = a.effective_radius;
-  g.effective_mass = a.effective_mass;
-  return g;
-}
-
-/// The geometry from the differences d = x_i − x_j and Δv = v_i − v_j, on V (see the header
-/// comment for the formulas). The common path: tiny < |d|² < huge, and finite masses. For a
-/// scalar, the rest is handled in place (|d| by stable_norm, n = e_x at coincident centres, an
-/// infinite mass by the wall limit); lanes off the common path are returned as a mask, for the
-/// caller to take through the scalar code.
-template <int Dim, class V>
-COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(
-    const V (&d)[Dim], const V (&dv)[Dim], const V (&w_i)[angular_components<Dim>],
-    const V (&w_j)[angular_components<Dim>], const V& radius_i, const V& radius_j,
-    const V& mass_i, const V& mass_j, geometry_arrays<V, Dim>& g) noexcept {
+/// The geometry from the differences d = x_i − x_j and Δv = v_i − v_j, into g (a
+/// contact_geometry for a scalar, a lane geometry for lanes), with the formulas of the header
+/// comment as Eigen's vector expressions (lanes.hpp's lane vectors for lanes). The common path:
+/// tiny < |d|² < huge, and finite masses. For a scalar the rest is handled in place (|d| by
+/// stable_norm, n = e_x at coincident centres, an infinite mass by the wall limit); lanes off
+/// the common path are returned as a mask, for the caller to take through the scalar code.
+template <class V, class Vector, class Angular, class Geometry>
+COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(const Vector& d, const Vector& dv,
+                                                      const Angular& w_i, const Angular& w_j,
+                                                      const V& radius_i, const V& radius_j,
+                                                      const V& mass_i, const V& mass_j,
+                                                      Geometry& g) noexcept {
   using S = typename scalar_of<V>::type;
-  using vector = vector_t<S, Dim>;
   using std::sqrt;
-  constexpr int A = angular_components<Dim>;
-  V sum = d[0] * d[0];
-  for (int q = 1; q < Dim; ++q) sum = sum + d[q] * d[q];
+  const V sum = d.squaredNorm();
   const mask_of<V> in_range =
       V(square_range<S>::tiny()) < sum && sum < V(square_range<S>::huge());
   V r = sqrt(sum);
-  const V inverse = V(1) / r;  // one division for all components
-  for (int q = 0; q < Dim; ++q) g.normal[q] = d[q] * inverse;
+  g.normal = d * (V(1) / r);  // one division for all components
   mask_of<V> rare = !in_range || positive_infinite(mass_i) || positive_infinite(mass_j);
   if constexpr (!is_lanes<V>::value) {
     if (!in_range) {  // |d|² under- or overflowed: the scaled norm (math.hpp)
-      const Eigen::Map<const vector> dm(d);
-      r = stable_norm_scaled(vector(dm), sum);
-      if (r > square_range<S>::tiny()) {
-        for (int q = 0; q < Dim; ++q) g.normal[q] = d[q] * (S(1) / r);
-      } else {
-        const vector n = r > S(0) ? vector(dm / r) : vector(vector::UnitX());
-        for (int q = 0; q < Dim; ++q) g.normal[q] = n[q];
-      }
+      r = stable_norm_scaled(d, sum);
+      if (r > square_range<S>::tiny()) g.normal = d * (S(1) / r);
+      else g.normal = r > S(0) ? Vector(d / r) : Vector(Vector::UnitX());
     }
     rare = false;
   }
@@ -211,24 +177,12 @@ COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(
   g.arm_i = radius_i - g.overlap / V(2);
   g.arm_j = radius_j - g.overlap / V(2);
   // v_c = Δv − (a_i ω_i + a_j ω_j) × n;  δ̇ = −v_c·n;  v_t = v_c − (v_c·n) n
-  V vc[Dim];
-  if constexpr (Dim == 3) {
-    V w[3];
-    for (int q = 0; q < 3; ++q) w[q] = g.arm_i * w_i[q] + g.arm_j * w_j[q];
-    const V n0 = g.normal[0], n1 = g.normal[1], n2 = g.normal[2];
-    vc[0] = dv[0] - (w[1] * n2 - w[2] * n1);
-    vc[1] = dv[1] - (w[2] * n0 - w[0] * n2);
-    vc[2] = dv[2] - (w[0] * n1 - w[1] * n0);
-  } else {
-    const V w = g.arm_i * w_i[0] + g.arm_j * w_j[0];
-    vc[0] = dv[0] - -(w * g.normal[1]);
-    vc[1] = dv[1] - w * g.normal[0];
-  }
-  V vn = vc[0] * g.normal[0];
-  for (int q = 1; q < Dim; ++q) vn = vn + vc[q] * g.normal[q];
+  const Angular w_arm = g.arm_i * w_i + g.arm_j * w_j;
+  const Vector vc = dv - cross(w_arm, g.normal);
+  const V vn = vc.dot(g.normal);
   g.overlap_rate = -vn;
-  for (int q = 0; q < Dim; ++q) g.tangential_velocity[q] = vc[q] - vn * g.normal[q];
-  for (int q = 0; q < A; ++q) g.relative_rotation[q] = w_i[q] - w_j[q];
+  g.tangential_velocity = vc - vn * g.normal;
+  g.relative_rotation = w_i - w_j;
   if constexpr (is_lanes<V>::value) {
     g.effective_radius = harmonic_finite(radius_i, radius_j);
     g.effective_mass = harmonic_finite(mass_i, mass_j);
@@ -246,24 +200,9 @@ COHESIVE_HD COHESIVE_INLINE contact_geometry<Scalar, Dim> geometry_from_differen
     const vector_t<Scalar, Dim>& d, const vector_t<Scalar, Dim>& dv,
     const angular_t<Scalar, Dim>& w_i, const angular_t<Scalar, Dim>& w_j, Scalar radius_i,
     Scalar radius_j, Scalar mass_i, Scalar mass_j) noexcept {
-  constexpr int A = angular_components<Dim>;
-  Scalar da[Dim], dva[Dim], wi[A], wj[A];
-  for (int q = 0; q < Dim; ++q) {
-    da[q] = d[q];
-    dva[q] = dv[q];
-  }
-  if constexpr (Dim == 3) {
-    for (int q = 0; q < 3; ++q) {
-      wi[q] = w_i[q];
-      wj[q] = w_j[q];
-    }
-  } else {
-    wi[0] = w_i;
-    wj[0] = w_j;
-  }
-  geometry_arrays<Scalar, Dim> a;
-  (void)geometry_kernel<Dim>(da, dva, wi, wj, radius_i, radius_j, mass_i, mass_j, a);
-  return to_geometry(a);
+  contact_geometry<Scalar, Dim> g;
+  (void)geometry_kernel(d, dv, w_i, w_j, radius_i, radius_j, mass_i, mass_j, g);
+  return g;
 }
 
 }  // namespace detail

@@ -63,6 +63,12 @@ struct scalar_of<lanes<Scalar>> {
   using type = Scalar;
 };
 
+/// The vector type of the kernels on V: for a scalar, Eigen's fixed-size vector (whose
+/// operations compile to packets of two where they can); for lanes, lane_vector (lanes.hpp).
+/// Declared here, defined where Eigen is included.
+template <class V, int Dim, bool Lanes = is_lanes<V>::value>
+struct vector_of;
+
 /// The mask type of V: bool for a scalar.
 template <class V>
 using mask_of = decltype(std::declval<const V&>() < std::declval<const V&>());
@@ -135,6 +141,30 @@ COHESIVE_HD COHESIVE_INLINE R when(const Mask& on, F&& f, const R& otherwise) no
     return f();
   } else {
     return select(on, R(f()), otherwise);
+  }
+}
+
+/// x *= factor() where `on` holds (x a vector, or anything with * by a value): for a scalar a
+/// branch (the factor is not even computed where `on` fails), for lanes a select of the factor
+/// and 1.
+template <class Mask, class Factor, class Vector>
+COHESIVE_HD COHESIVE_INLINE void scale_where(const Mask& on, Factor&& factor, Vector& x) noexcept {
+  if constexpr (std::is_same<Mask, bool>::value) {
+    if (on) x = x * factor();
+  } else {
+    using V = decltype(factor());
+    x = x * select(on, factor(), V(1));
+  }
+}
+
+/// h = {} where `on` does not hold (a law's history where the law lets go): for a scalar a
+/// branch, which stores nothing where the law acts; for lanes every field masked.
+template <class Mask, class History>
+COHESIVE_HD COHESIVE_INLINE void reset_where_not(const Mask& on, History& h) noexcept {
+  if constexpr (std::is_same<Mask, bool>::value) {
+    if (!on) h = History{};
+  } else {
+    h = keep_history(on, h);
   }
 }
 

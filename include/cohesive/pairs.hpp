@@ -117,18 +117,25 @@ COHESIVE_INLINE bool pair_lanes(const Contact& c, const lanes<typename Contact::
   using V = lanes<S>;
   using Normal = typename Contact::normal_type;
   constexpr int A = angular_components<Dim>;
-  V d[Dim], dv[Dim], wi[A], wj[A];
+  using angular = std::conditional_t<Dim == 3, lane_vector<V, 3>, V>;
+  lane_vector<V, Dim> d, dv;
+  angular wi, wj;
   for (int q = 0; q < Dim; ++q) {
     d[q] = V::load(b.d[q] + k);
     dv[q] = V::load(b.dv[q] + k);
   }
-  for (int q = 0; q < A; ++q) {
-    wi[q] = V::load(b.wi[q] + k);
-    wj[q] = V::load(b.wj[q] + k);
+  if constexpr (Dim == 3) {
+    for (int q = 0; q < 3; ++q) {
+      wi[q] = V::load(b.wi[q] + k);
+      wj[q] = V::load(b.wj[q] + k);
+    }
+  } else {
+    wi = V::load(b.wi[0] + k);
+    wj = V::load(b.wj[0] + k);
   }
-  geometry_arrays<V, Dim> g;
-  if (any(geometry_kernel<Dim>(d, dv, wi, wj, V::load(b.ri + k), V::load(b.rj + k),
-                               V::load(b.mi + k), V::load(b.mj + k), g)))
+  lane_geometry<S, Dim> g;
+  if (any(geometry_kernel(d, dv, wi, wj, V::load(b.ri + k), V::load(b.rj + k), V::load(b.mi + k),
+                          V::load(b.mj + k), g)))
     return false;
   V xi[Dim], force[Dim], ti[A], tj[A], normal_force;
   for (int q = 0; q < Dim; ++q) xi[q] = V::load(h.spring[q] + pair);
@@ -149,7 +156,7 @@ COHESIVE_INLINE bool pair_lanes(const Contact& c, const lanes<typename Contact::
 
 /// The pair loop behind both forms of batch_evaluate_pairs.
 template <class Contact, int Dim, class Index, class Histories>
-void pair_loop(const Contact& c, std::size_t n, const Index* first, const Index* second,
+void pair_loop(const Contact& shared, std::size_t n, const Index* first, const Index* second,
                const batch_atoms<typename Contact::scalar_type, Dim>& atoms,
                typename Contact::scalar_type dt, const Histories& h) noexcept {
   static_assert(Dim == 2 || Dim == 3, "contacts are 2D or 3D");
@@ -159,6 +166,7 @@ void pair_loop(const Contact& c, std::size_t n, const Index* first, const Index*
   constexpr bool in_lanes =
       lane_contact<Contact> &&
       std::is_same<Histories, batch_contact_history<S, Dim>>::value;
+  const Contact c = shared;  // (a local copy: its parameters stay in registers, see batch_force)
   block_type b;
   // The first atom's force and torque are summed in registers while consecutive pairs share it
   // (a half neighbour list, LAMMPS's, is grouped by its first atom), in the same order as the

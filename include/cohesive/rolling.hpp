@@ -69,16 +69,11 @@ class rolling_sds {
     const vector v_roll = g.effective_radius * detail::cross(g.relative_rotation, g.normal);
     Scalar energy_before = Scalar(0);
     if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.displacement));
-    Scalar n[Dim], v[Dim], f[Dim];
-    for (int k = 0; k < Dim; ++k) {
-      n[k] = g.normal[k];
-      v[k] = v_roll[k];
-    }
     const Scalar f_max =
         p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
-    (void)detail::spring_slider_step<Dim>(p_.stiffness, p_.damping, n, v, dt, f_max,
-                                          h.displacement, f);
-    const vector force_r = Eigen::Map<const vector>(f);
+    vector force_r;
+    (void)detail::spring_slider_step<Dim>(p_.stiffness, p_.damping, g.normal, v_roll, dt, f_max,
+                                          Eigen::Map<vector>(h.displacement), force_r);
     if constexpr (Power) {
       const Scalar energy_after = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.displacement));
       *power = -force_r.dot(v_roll) - (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));

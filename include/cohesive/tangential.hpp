@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cmath>
+#include <utility>
 
 #include "coulomb.hpp"
 #include "detail/spring_slider.hpp"
@@ -87,17 +88,14 @@ class cundall_strack {
   COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt,
                                            Scalar elastic_normal, Scalar adhesion,
                                            history_type& h, Scalar* power = nullptr) const noexcept {
+    Eigen::Map<vector> spring(h.spring);
     Scalar energy_before = Scalar(0);
-    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.spring));
-    Scalar n[Dim], vt[Dim], f[Dim];
-    for (int k = 0; k < Dim; ++k) {
-      n[k] = g.normal[k];
-      vt[k] = g.tangential_velocity[k];
-    }
-    (void)step(n, vt, g.effective_mass, dt, slider_limit(elastic_normal, adhesion), h.spring, f);
-    const vector force_on_i = Eigen::Map<const vector>(f);
+    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, spring);
+    vector force_on_i;
+    (void)step(g.normal, g.tangential_velocity, g.effective_mass, dt,
+               slider_limit(elastic_normal, adhesion), spring, force_on_i);
     if constexpr (Power) {
-      const Scalar energy_after = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.spring));
+      const Scalar energy_after = detail::spring_energy(p_.stiffness, spring);
       *power = -force_on_i.dot(g.tangential_velocity) -
                (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
     }
@@ -110,17 +108,19 @@ class cundall_strack {
     return V(p_.friction) * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
   }
 
-  /// Steps 1–4 on a value type V (the scalar, or lanes in the batch drivers), on component
-  /// arrays: the spring ξ in and out, the force F_t on i out (detail/spring_slider.hpp). Returns
-  /// the lanes that left the common path (never set for a scalar).
-  template <class V>
-  COHESIVE_HD COHESIVE_INLINE detail::mask_of<V> step(const V (&normal)[Dim],
-                                                      const V (&tangential_velocity)[Dim],
+  /// Steps 1–4 on a value type V (the scalar, or lanes in the batch drivers), on vectors of V
+  /// (detail::vector_of: Eigen's for a scalar): the spring ξ in and out, the force F_t on i out
+  /// (detail/spring_slider.hpp). Returns the lanes that left the common path (never set for a
+  /// scalar).
+  template <class V, class Vector, class Spring>
+  COHESIVE_HD COHESIVE_INLINE detail::mask_of<V> step(const Vector& normal,
+                                                      const Vector& tangential_velocity,
                                                       const V& effective_mass, const V& dt,
-                                                      const V& limit, V (&spring)[Dim],
-                                                      V (&force)[Dim]) const noexcept {
+                                                      const V& limit, Spring&& spring,
+                                                      Vector& force) const noexcept {
     return detail::spring_slider_step<Dim>(V(p_.stiffness), effective_mass * V(p_.damping), normal,
-                                           tangential_velocity, dt, limit, spring, force);
+                                           tangential_velocity, dt, limit,
+                                           std::forward<Spring>(spring), force);
   }
 
  private:

@@ -28,6 +28,7 @@
 
 #include "../config.hpp"
 #include "../math.hpp"
+#include "../geometry.hpp"
 #include "../normal_law.hpp"
 
 namespace cohesive {
@@ -183,6 +184,69 @@ struct lanes {
   }
 };
 
+
+/// A vector of Dim lanes: what the kernels need of a vector (+, −, × by a value, components,
+/// dot, cross), as Eigen's fixed-size vectors offer them to the scalar code.
+template <class V, int Dim>
+struct lane_vector {
+  V c[Dim];
+  COHESIVE_INLINE V& operator[](int k) noexcept { return c[k]; }
+  COHESIVE_INLINE const V& operator[](int k) const noexcept { return c[k]; }
+  friend lane_vector operator+(const lane_vector& a, const lane_vector& b) noexcept {
+    lane_vector r;
+    for (int k = 0; k < Dim; ++k) r.c[k] = a.c[k] + b.c[k];
+    return r;
+  }
+  friend lane_vector operator-(const lane_vector& a, const lane_vector& b) noexcept {
+    lane_vector r;
+    for (int k = 0; k < Dim; ++k) r.c[k] = a.c[k] - b.c[k];
+    return r;
+  }
+  friend lane_vector operator*(const V& s, const lane_vector& a) noexcept {
+    lane_vector r;
+    for (int k = 0; k < Dim; ++k) r.c[k] = s * a.c[k];
+    return r;
+  }
+  friend lane_vector operator*(const lane_vector& a, const V& s) noexcept {
+    lane_vector r;
+    for (int k = 0; k < Dim; ++k) r.c[k] = a.c[k] * s;
+    return r;
+  }
+  lane_vector& operator-=(const lane_vector& b) noexcept { return *this = *this - b; }
+  /// Σ a_k b_k in the order k = 0, 1, … (as Eigen's fixed-size dot product).
+  V dot(const lane_vector& b) const noexcept {
+    V s = c[0] * b.c[0];
+    for (int k = 1; k < Dim; ++k) s = s + c[k] * b.c[k];
+    return s;
+  }
+  V squaredNorm() const noexcept { return dot(*this); }
+  /// a × b: a vector in 3D, the out-of-plane component in 2D (geometry.hpp's cross).
+  friend auto cross(const lane_vector& a, const lane_vector& b) noexcept {
+    if constexpr (Dim == 3) {
+      return lane_vector{{a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2],
+                          a.c[0] * b.c[1] - a.c[1] * b.c[0]}};
+    } else {
+      return a.c[0] * b.c[1] - a.c[1] * b.c[0];
+    }
+  }
+};
+
+/// ω × r in 2D (ω the out-of-plane component): (−ω r_y, ω r_x), as geometry.hpp's cross.
+template <class V>
+COHESIVE_INLINE lane_vector<V, 2> cross(const V& w, const lane_vector<V, 2>& r) noexcept {
+  return lane_vector<V, 2>{{-(w * r.c[1]), w * r.c[0]}};
+}
+
+template <class Scalar, int Dim>
+struct vector_of<lanes<Scalar>, Dim, true> {
+  using type = lane_vector<lanes<Scalar>, Dim>;
+};
+
+/// contact_geometry on lanes (geometry.hpp's basic_geometry with lane vectors).
+template <class Scalar, int Dim>
+using lane_geometry =
+    basic_geometry<lanes<Scalar>, lane_vector<lanes<Scalar>, Dim>,
+                   std::conditional_t<Dim == 3, lane_vector<lanes<Scalar>, 3>, lanes<Scalar>>>;
 
 }  // namespace detail
 }  // namespace cohesive

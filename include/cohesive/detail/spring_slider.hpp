@@ -9,11 +9,12 @@
 //   4. if |F| > F_max: F ← F_max F/|F| (the slider slips), and the spring is shortened, if it
 //      must, to what the slider transmits: ξ ← ξ min(1, F_max/(k |ξ|)).
 //
-// The common path squares the lengths. Where a square under- or overflows (float lengths below
+// The plain formulas square the lengths. Where a square under- or overflows (float lengths below
 // 1.1e-19 or above 1.8e19, double below 1e-154 or above 1e154, see math.hpp's square_range) the
-// scalar code takes the scaled forms of coulomb.hpp at that point; lanes report the lane as
-// rare instead, and the batch driver recomputes that packet lane by lane through the scalar
-// code. A spring or force that is exactly zero stays on the common path.
+// scalar code takes the scaled forms of coulomb.hpp at that point. Lanes keep the plain
+// formulas (the checks would cost them a quarter of their time): there the batch results agree
+// with the scalar ones wherever those squares are representable, a documented limit of the
+// batch drivers (docs/robustness.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -27,95 +28,69 @@
 namespace cohesive {
 namespace detail {
 
-/// Σ a_k b_k in the order k = 0, 1, …
-template <int Dim, class V>
-COHESIVE_HD COHESIVE_INLINE V dot(const V (&a)[Dim], const V (&b)[Dim]) noexcept {
-  V s = a[0] * b[0];
-  for (int k = 1; k < Dim; ++k) s = s + a[k] * b[k];
-  return s;
-}
-
 /// Whether every component is exactly zero.
-template <int Dim, class V>
-COHESIVE_HD COHESIVE_INLINE auto all_zero(const V (&a)[Dim]) noexcept {
-  auto z = a[0] == V(0);
-  for (int k = 1; k < Dim; ++k) z = z && a[k] == V(0);
+template <int Dim, class Vector>
+COHESIVE_HD COHESIVE_INLINE auto all_zero(const Vector& a) noexcept {
+  auto z = a[0] == decltype(a[0] + a[0])(0);
+  for (int k = 1; k < Dim; ++k) z = z && a[k] == decltype(a[0] + a[0])(0);
   return z;
 }
 
-/// Steps 1–4 above: ξ and F in and out as component arrays, k the spring stiffness, c the
-/// dashpot coefficient, F_max the slider's limit. Returns the lanes that left the common path
-/// (never set for a scalar).
-template <int Dim, class V>
-COHESIVE_HD COHESIVE_INLINE mask_of<V> spring_slider_step(const V& k, const V& c,
-                                                         const V (&n)[Dim], const V (&v)[Dim],
-                                                         const V& dt, const V& f_max,
-                                                         V (&xi)[Dim], V (&f)[Dim]) noexcept {
+/// Steps 1–4 above: ξ (in and out; for a scalar also an Eigen::Map of the history) and F (out)
+/// as vectors of V (vector_of), k the spring stiffness, c the dashpot coefficient, F_max the
+/// slider's limit. Returns the lanes that left
+/// the common path (never set for a scalar).
+template <int Dim, class V, class Vector, class Spring>
+COHESIVE_HD COHESIVE_INLINE mask_of<V> spring_slider_step(const V& k, const V& c, const Vector& n,
+                                                         const Vector& v, const V& dt,
+                                                         const V& f_max, Spring&& xi,
+                                                         Vector& f) noexcept {
   using S = typename scalar_of<V>::type;
   using vector = Eigen::Matrix<S, Dim, 1>;
-  using map = Eigen::Map<vector>;
   using std::sqrt;
   constexpr bool lanes = is_lanes<V>::value;
-  const V tiny(square_range<S>::tiny()), huge(square_range<S>::huge());
-  mask_of<V> rare = no_rare<V>();
-  // 1. into the tangent plane, keeping |ξ|: ξ ← p sqrt(|ξ|²/|p|²), p = ξ − (ξ·n) n
-  V old[Dim], p[Dim];
-  const V along = dot<Dim>(xi, n);
-  for (int q = 0; q < Dim; ++q) {
-    old[q] = xi[q];
-    p[q] = xi[q] - along * n[q];
+  const S tiny = square_range<S>::tiny(), huge = square_range<S>::huge();
+  // 1. into the tangent plane, keeping |ξ|: ξ ← p sqrt(|ξ|²/|p|²), p = ξ − (ξ·n) n; ξ = 0 where
+  // p = 0. The scalar code takes the scaled form where a square leaves its range.
+  Vector p = xi - xi.dot(n) * n;
+  const V old2 = xi.squaredNorm(), new2 = p.squaredNorm();
+  mask_of<V> rotated = V(0) < new2;
+  if constexpr (!lanes) {
+    rotated = old2 < huge && tiny < new2 && old2 / new2 < huge;
+    if (!rotated) p = rotate_into_plane_scaled(vector(xi), vector(p));
   }
-  const V old2 = dot<Dim>(old, old), new2 = dot<Dim>(p, p);
-  const mask_of<V> rotated = old2 < huge && tiny < new2 && old2 / new2 < huge;
-  const V rescale = when(rotated, [&] { return sqrt(old2 / new2); }, V(0));
-  for (int q = 0; q < Dim; ++q) xi[q] = p[q] * rescale;
-  if constexpr (lanes) {
-    rare = rare || !(rotated || all_zero<Dim>(p));  // (p = 0 exactly: ξ = 0, as the scaled form)
-  } else if (!rotated) {
-    map into_plane(xi);
-    into_plane = rotate_into_plane_scaled(vector(map(old)), vector(map(p)));
-  }
+  xi = p * when(rotated, [&] { return sqrt(old2 / new2); }, V(lanes ? 0 : 1));
   // 2–3. stretch, and the trial force of spring and dashpot
-  const V minus_k = -k, minus_c = -c;
-  for (int q = 0; q < Dim; ++q) {
-    xi[q] = xi[q] + v[q] * dt;
-    f[q] = minus_k * xi[q] + minus_c * v[q];
+  xi = xi + v * dt;
+  f = -k * xi + (-c) * v;
+  // 4. the slider: compare squares, and scale by F_max/|F| where it slips (the scalar code
+  // takes the scaled form where a square leaves its range)
+  const V sum = f.squaredNorm(), f_max2 = f_max * f_max;
+  mask_of<V> slip = f_max2 < sum;
+  bool capped = false;
+  if constexpr (!lanes) {
+    if (!(tiny < sum && sum < huge && f_max2 < huge && (tiny < f_max2 || f_max == S(0)))) {
+      slip = coulomb_cap_scaled(f, f_max);  // scales F itself where it slips
+      capped = true;
+    }
   }
-  // 4. the slider: compare squares, and scale by F_max/|F| where it slips
-  const V sum = dot<Dim>(f, f), f_max2 = f_max * f_max;
-  const mask_of<V> common =
-      tiny < sum && sum < huge && f_max2 < huge && (tiny < f_max2 || f_max == V(0));
-  mask_of<V> slip = common && f_max2 < sum;
-  if constexpr (lanes) {
-    rare = rare || !(common || all_zero<Dim>(f));  // (F = 0 exactly: no slip)
-  } else if (!common) {
-    map force(f);
-    slip = coulomb_cap_scaled(force, f_max);  // scales F itself where it slips
-  }
-  const mask_of<V> scaled_here = slip && common;
-  const V f_scale = when(scaled_here, [&] { return f_max / sqrt(sum); }, V(1));
-  for (int q = 0; q < Dim; ++q) f[q] = f[q] * f_scale;
+  if (!capped) scale_where(slip, [&] { return f_max / sqrt(sum); }, f);
   // The spring keeps at most what the slider transmits, and never more than its trial stretch
   // (so that it cannot store energy that no work put in).
   if (lanes || any(slip)) {
-    const V xi2 = dot<Dim>(xi, xi);
-    const mask_of<V> plain = tiny < xi2 && xi2 < huge;
-    const V spring = k * sqrt(xi2);
-    const mask_of<V> finite = spring - spring == V(0);
+    const V xi2 = xi.squaredNorm();
     if constexpr (lanes) {
-      const V shrink = select(slip && plain && finite && f_max < spring, f_max / spring, V(1));
-      for (int q = 0; q < Dim; ++q) xi[q] = xi[q] * shrink;
-      rare = rare || (slip && !(plain && finite) && !all_zero<Dim>(xi));
+      const V spring = k * sqrt(xi2);
+      scale_where(slip && f_max < spring, [&] { return f_max / spring; }, xi);
     } else {
-      map spring_vector(xi);
-      const S spring_force = plain ? spring : k * stable_norm(vector(spring_vector));
+      const S spring_force = tiny < xi2 && xi2 < huge ? k * sqrt(xi2) : k * stable_norm(xi);
       if (spring_force > f_max) {
-        if (spring_force - spring_force == S(0)) spring_vector *= f_max / spring_force;
-        else coulomb_cap(spring_vector, f_max / k);  // k|ξ| overflowed: |ξ| ← F_max/k
+        if (spring_force - spring_force == S(0)) xi *= f_max / spring_force;
+        else coulomb_cap(xi, f_max / k);  // k|ξ| overflowed: |ξ| ← F_max/k
       }
     }
   }
-  return rare;
+  return no_rare<V>();
 }
 
 }  // namespace detail
