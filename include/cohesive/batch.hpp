@@ -336,6 +336,25 @@ COHESIVE_INLINE mask_of<lanes<typename Contact::scalar_type>> lane_spring_contac
   return rare && on;
 }
 
+/// The lanes' results into arrays at index `at`: the spring ξ (the history arrays), the force
+/// on i and the torques (`Forces`, `Torques` index as Scalar* [k] or Scalar [k][n]).
+template <int Dim, class V, class Forces, class Torques>
+COHESIVE_INLINE void store_lanes(const V (&xi)[Dim], const V (&force)[Dim],
+                                 const V (&torque_i)[angular_components<Dim>],
+                                 const V (&torque_j)[angular_components<Dim>],
+                                 typename V::scalar_type* const (&spring)[Dim], Forces& forces,
+                                 Torques& torques_i, Torques& torques_j, std::size_t history_at,
+                                 std::size_t at) noexcept {
+  for (int k = 0; k < Dim; ++k) {
+    xi[k].store(spring[k] + history_at);
+    force[k].store(forces[k] + at);
+  }
+  for (int k = 0; k < angular_components<Dim>; ++k) {
+    torque_i[k].store(torques_i[k] + at);
+    torque_j[k].store(torques_j[k] + at);
+  }
+}
+
 /// A contact_result into arrays at index i. `Vectors` indexes as Scalar* [k] or Scalar [k][n].
 template <class Scalar, int Dim, class Vectors, class Angulars>
 void store_result(const contact_result<Scalar, Dim>& r, Vectors& force, Angulars& torque_i,
@@ -461,14 +480,7 @@ COHESIVE_INLINE bool batch_contact_lanes(
   S* const fields[1] = {h.normal_history};
   auto hn = load_history<Normal>(fields, i);
   if (any(lane_spring_contact(c, dt, ga, hn, xi, force, ti, tj, normal_force))) return false;
-  for (int k = 0; k < Dim; ++k) {
-    xi[k].store(h.spring[k] + i);
-    force[k].store(out.force[k] + i);
-  }
-  for (int k = 0; k < A; ++k) {
-    ti[k].store(out.torque_i[k] + i);
-    tj[k].store(out.torque_j[k] + i);
-  }
+  store_lanes<Dim>(xi, force, ti, tj, h.spring, out.force, out.torque_i, out.torque_j, i, i);
   normal_force.store(out.normal_force + i);
   store_history<Normal>(fields, i, hn);
   return true;

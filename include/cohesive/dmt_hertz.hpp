@@ -39,7 +39,7 @@
 namespace cohesive {
 
 template <class Scalar = double>
-class dmt_hertz {
+class dmt_hertz : public detail::scalar_kernels<dmt_hertz<Scalar>, Scalar, stateless_history> {
  public:
   using scalar_type = Scalar;
 
@@ -50,8 +50,8 @@ class dmt_hertz {
   };
   using params_type = params;
 
-  /// Stateless: the empty history.
-  struct history_type {};
+  /// Stateless: the empty history (kept so generic hosts can treat every law alike).
+  using history_type = stateless_history;
 
   static parameter_check check(const params& p) noexcept {
     return detail::first_violation(
@@ -164,20 +164,9 @@ class dmt_hertz {
     });
   }
 
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& h) const noexcept {
-    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate,
-                           Scalar effective_mass) const noexcept {
-    history_type h;
-    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
-                                                     Scalar effective_mass,
-                                                     history_type& h) const noexcept {
-    return force_parts<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
+  // The contract's scalar signatures (detail::scalar_kernels).
+  using detail::scalar_kernels<dmt_hertz<Scalar>, Scalar, stateless_history>::force;
+  using detail::scalar_kernels<dmt_hertz<Scalar>, Scalar, stateless_history>::force_parts;
 
   /// N_el = k_n δ^{3/2} − N_c (SI Eq. 1); 0 for δ ≤ 0.
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {

@@ -55,7 +55,8 @@ COHESIVE_HD COHESIVE_INLINE hysteretic_history<V> keep_history(const Mask& on,
 }
 
 template <class Scalar = double>
-class dmt_hooke_hysteretic {
+class dmt_hooke_hysteretic
+    : public detail::scalar_kernels<dmt_hooke_hysteretic<Scalar>, Scalar, hysteretic_history<Scalar>> {
  public:
   using scalar_type = Scalar;
 
@@ -188,15 +189,11 @@ class dmt_hooke_hysteretic {
     return n;
   }
 
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& h) const noexcept {
-    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
-                                                     Scalar effective_mass,
-                                                     history_type& h) const noexcept {
-    return force_parts<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
+  // The contract's scalar signatures (detail::scalar_kernels).
+  using scalar_base =
+      detail::scalar_kernels<dmt_hooke_hysteretic<Scalar>, Scalar, hysteretic_history<Scalar>>;
+  using scalar_base::force;
+  using scalar_base::force_parts;
 
   /// Power dissipated by the hysteresis at (δ, δ̇) with the history before the update: moving
   /// up the loading line locks min(N_c, (k'_n − k_n) δ) δ̇ away for good (the work W to

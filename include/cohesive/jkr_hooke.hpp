@@ -36,7 +36,7 @@
 namespace cohesive {
 
 template <class Scalar = double>
-class jkr_hooke {
+class jkr_hooke : public detail::scalar_kernels<jkr_hooke<Scalar>, Scalar, stateless_history> {
  public:
   using scalar_type = Scalar;
 
@@ -49,7 +49,7 @@ class jkr_hooke {
   using params_type = params;
 
   /// Stateless: the empty history (kept so generic hosts can treat every law alike).
-  struct history_type {};
+  using history_type = stateless_history;
 
   /// Validation without exceptions: empty when `p` is valid.
   static parameter_check check(const params& p) noexcept {
@@ -150,20 +150,9 @@ class jkr_hooke {
     });
   }
 
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& h) const noexcept {
-    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate,
-                           Scalar effective_mass) const noexcept {
-    history_type h;
-    return force<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
-                                                     Scalar effective_mass,
-                                                     history_type& h) const noexcept {
-    return force_parts<Scalar>(overlap, overlap_rate, effective_mass, h);
-  }
+  // The contract's scalar signatures (detail::scalar_kernels).
+  using detail::scalar_kernels<jkr_hooke<Scalar>, Scalar, stateless_history>::force;
+  using detail::scalar_kernels<jkr_hooke<Scalar>, Scalar, stateless_history>::force_parts;
 
   /// N_el(δ) = sqrt(δ) (k_n sqrt(δ) − sqrt(4 N_c k_n)), the factored form of k_n δ − sqrt(4 N_c
   /// k_n δ) (one square root, no overflow of the product). 0 for δ ≤ 0 or NaN; +inf where k_n δ

@@ -170,6 +170,39 @@ COHESIVE_HD COHESIVE_INLINE void reset_where_not(const Mask& on, History& h) noe
 
 }  // namespace detail
 
+/// The history of a stateless law: empty, `{}` for every contact.
+struct stateless_history {};
+
+namespace detail {
+
+/// The contract's scalar signatures of a law whose kernels are templates on a value type V
+/// (CRTP base; the law says `using scalar_kernels<...>::force` and `::force_parts`): `force`
+/// and `force_parts` taking Scalar (so that arguments of other arithmetic types convert), and,
+/// for a stateless law, `force` without a history.
+template <class Law, class Scalar, class History>
+struct scalar_kernels {
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+                           History& h) const noexcept {
+    return self().template force<Scalar>(overlap, overlap_rate, effective_mass, h);
+  }
+  template <class H = History, std::enable_if_t<std::is_empty<H>::value, int> = 0>
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate,
+                           Scalar effective_mass) const noexcept {
+    H h{};
+    return self().template force<Scalar>(overlap, overlap_rate, effective_mass, h);
+  }
+  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
+                                                     Scalar effective_mass,
+                                                     History& h) const noexcept {
+    return self().template force_parts<Scalar>(overlap, overlap_rate, effective_mass, h);
+  }
+
+ private:
+  COHESIVE_HD const Law& self() const noexcept { return static_cast<const Law&>(*this); }
+};
+
+}  // namespace detail
+
 /// The largest separation −δ ≥ 0 at which `law` can act (0: only while the grains overlap). A
 /// host adds it to the sum of the radii for its neighbour cutoff.
 template <class Law>

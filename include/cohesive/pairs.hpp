@@ -142,14 +142,7 @@ COHESIVE_INLINE bool pair_lanes(const Contact& c, const lanes<typename Contact::
   S* const fields[1] = {h.normal_history};
   auto hn = load_history<Normal>(fields, pair);
   if (any(lane_spring_contact(c, dt, g, hn, xi, force, ti, tj, normal_force))) return false;
-  for (int q = 0; q < Dim; ++q) {
-    xi[q].store(h.spring[q] + pair);
-    force[q].store(b.force[q] + k);
-  }
-  for (int q = 0; q < A; ++q) {
-    ti[q].store(b.ti[q] + k);
-    tj[q].store(b.tj[q] + k);
-  }
+  store_lanes<Dim>(xi, force, ti, tj, h.spring, b.force, b.ti, b.tj, pair, k);
   store_history<Normal>(fields, pair, hn);
   return true;
 }

@@ -43,27 +43,30 @@ struct packet_info {
       vectorised ? static_cast<std::size_t>(Eigen::internal::unpacket_traits<packet>::size) : 1;
 };
 
+/// The lanes of a packet in an array: the generic fallbacks below work lane by lane.
+template <class Packet>
+struct lane_array {
+  using scalar = typename Eigen::internal::unpacket_traits<Packet>::type;
+  static constexpr int width = Eigen::internal::unpacket_traits<Packet>::size;
+  scalar v[width];
+  explicit lane_array(const Packet& p) noexcept { Eigen::internal::pstoreu(v, p); }
+};
+
 /// Correctly rounded square root of every lane.
 template <class Packet>
 inline Packet exact_sqrt(const Packet& x) noexcept {
-  using Scalar = typename Eigen::internal::unpacket_traits<Packet>::type;
-  constexpr int width = Eigen::internal::unpacket_traits<Packet>::size;
-  Scalar lane[width];
-  Eigen::internal::pstoreu(lane, x);
-  for (int k = 0; k < width; ++k) lane[k] = std::sqrt(lane[k]);
-  return Eigen::internal::ploadu<Packet>(lane);
+  lane_array<Packet> a(x);
+  for (auto& lane : a.v) lane = std::sqrt(lane);
+  return Eigen::internal::ploadu<Packet>(a.v);
 }
 
 /// Whether any lane of a mask is set (Eigen's generic predux_any sums the lanes, and its
 /// AVX-512 horizontal sum trips a GCC 12 maybe-uninitialized warning, PR 105593).
 template <class Packet>
 inline bool any_lane(const Packet& mask) noexcept {
-  using Scalar = typename Eigen::internal::unpacket_traits<Packet>::type;
-  constexpr int width = Eigen::internal::unpacket_traits<Packet>::size;
-  Scalar lane[width];
-  Eigen::internal::pstoreu(lane, mask);
+  const lane_array<Packet> a(mask);
   bool any = false;
-  for (int k = 0; k < width; ++k) any = any || lane[k] != Scalar(0) || lane[k] != lane[k];
+  for (const auto lane : a.v) any = any || lane != lane || lane != decltype(lane)(0);
   return any;
 }
 
