@@ -570,12 +570,13 @@ cohesive::contact_result<typename Contact::scalar_type, Dim> check_contact_step_
             "evaluate() with and without the power breakdown give different results");
   v.require(history_equal(h_plain, h_power),
             "evaluate() with and without the power breakdown leave different histories");
-  if (!(g.overlap > T(0))) {
+  // Where the normal law does not act (normal_law.hpp; δ ≤ 0 or NaN for the paper's laws).
+  if (!cohesive::engaged(c.normal(), g.overlap, before.normal())) {
     bool zero = r.force.isZero(0) && r.normal_force == T(0);
     if constexpr (Dim == 3) zero = zero && r.torque_i.isZero(0) && r.torque_j.isZero(0);
     else zero = zero && r.torque_i == T(0) && r.torque_j == T(0);
-    v.require(zero, "δ ≤ 0 or NaN: force and torques must be zero");
-    v.require(history_is_fresh(h_power), "δ ≤ 0 or NaN: history not reset to {}");
+    v.require(zero, "law not engaged (δ ≤ 0 or NaN): force and torques must be zero");
+    v.require(history_is_fresh(h_power), "law not engaged (δ ≤ 0 or NaN): history not reset to {}");
     // At separation the springs' energy leaves with the history and is booked as dissipated
     // in this step (contact.hpp, release_springs): never negative, zero for the normal parts.
     v.require(power.normal_damping == T(0) && power.hysteresis == T(0),
