@@ -13,6 +13,7 @@
 #include "errors.hpp"
 #include "exponent_fit.hpp"
 #include "geometry.hpp"
+#include "jkr.hpp"
 #include "jkr_hooke.hpp"
 #include "material.hpp"
 #include "normal_law.hpp"

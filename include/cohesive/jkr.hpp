@@ -1,0 +1,266 @@
+// cohesive/jkr.hpp: the full JKR normal law (Johnson, Kendall & Roberts, Proc. R. Soc. Lond. A
+// 324 (1971) 301), as LAMMPS's `pair_style granular ... jkr` normal model.
+//
+// With a the contact radius, γ the surface energy of ONE surface (w = 2γ the work of adhesion),
+// E* the effective modulus and R* the effective radius:
+//
+//   N_el(a) = 4E*a³/(3R*) − 4 sqrt(πγE*a³)     (JKR Eq. 3 solved for P, with their K = 4E*/3
+//                                                and their γ the work of adhesion w = 2γ here;
+//                                                = 4E*a³/(3R*) − sqrt(8πwE*a³))
+//   δ(a)    = a²/R* − 2 sqrt(πγa/E*)           (the JKR approach, = a²/R* − sqrt(2πwa/E*))
+//   N       = N_el + η_n0 m_eff a δ̇           (LAMMPS `damping viscoelastic`)
+//
+// Reduced variables: F_c = 3πγR* (the fixed-load pull-off, where the root of JKR Eq. 3
+// vanishes), a_c³ = 9πγR*²/(4E*) (the contact radius there), δ_c = a_c²/(3R*), y = sqrt(a/a_c):
+//
+//   δ/δ_c = 3y⁴ − 4y,   N_el/F_c = y⁶ − 2y³.
+//
+// Landmarks (checked in tests/unit/test_jkr.cpp): first touch δ = 0 at y³ = 4/3, N_el = −(8/9)F_c;
+// equilibrium N_el = 0 at y³ = 2, δ = 4^{2/3} δ_c; force minimum −F_c at y = 1, δ = −δ_c;
+// dδ/da = 0 (the end of the stable branch) at y³ = 1/3, δ = −3^{2/3} δ_c, N_el = −(5/9) F_c.
+//
+// History: the contact forms when δ > 0 and is held (while δ stays above the detachment
+// overlap) on the stable branch; it breaks, and the history resets, below the detachment
+// overlap: −δ_c (jkr_detachment::force_minimum, LAMMPS) or −3^{2/3} δ_c
+// (jkr_detachment::displacement_limit, Thornton & Ning, Powder Technol. 99 (1998) 154). A
+// contact never forms at δ ≤ 0.
+//
+// γ must be positive: with γ = 0 the reduced variables degenerate (δ_c = 0); use a Hertz law.
+//
+// No lane (packet) kernel: the inversion a(δ) needs cbrt, which detail/lanes.hpp lacks, so this
+// law has no history_of and the batch drivers evaluate it pair by pair (scalar).
+//
+// Out of domain: the kernels are total: NaN δ gives 0 and resets the history, δ = +inf gives
+// +inf (no NaN from the dashpot when η_n0 m_eff δ̇ = 0).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "config.hpp"
+#include "errors.hpp"
+#include "math.hpp"
+#include "normal_law.hpp"
+
+namespace cohesive {
+
+/// Where a formed JKR contact breaks.
+enum class jkr_detachment {
+  force_minimum,       ///< at δ = −δ_c, where the tension is largest (fixed load; LAMMPS)
+  displacement_limit,  ///< at δ = −3^{2/3} δ_c, the end of the stable branch (fixed grips)
+};
+
+template <class Scalar = double>
+class jkr {
+ public:
+  using scalar_type = Scalar;
+
+  struct params {
+    Scalar effective_modulus;     ///< E* [pressure], > 0
+    Scalar effective_radius;      ///< R* [length], > 0
+    Scalar surface_energy;        ///< γ of ONE surface [energy/area], > 0 (pull-off 3πγR*)
+    Scalar damping = Scalar(0);   ///< η_n0 [1/(time length)], >= 0: force η_n0 m_eff a δ̇
+    jkr_detachment detachment = jkr_detachment::force_minimum;
+  };
+  using params_type = params;
+
+  /// `formed` is 1 while the contact holds, 0 otherwise; `{}` is a pair not in contact.
+  struct history_type {
+    Scalar formed = Scalar(0);
+  };
+
+  static parameter_check check(const params& p) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("jkr", "effective_modulus", p.effective_modulus),
+         detail::require_positive_finite("jkr", "effective_radius", p.effective_radius),
+         detail::require_positive_finite("jkr", "surface_energy", p.surface_energy),
+         detail::require_nonnegative_finite("jkr", "damping", p.damping),
+         detail::require(p.detachment == jkr_detachment::force_minimum ||
+                             p.detachment == jkr_detachment::displacement_limit,
+                         "jkr", "detachment", static_cast<int>(p.detachment),
+                         "must be force_minimum or displacement_limit"),
+         detail::require(std::isfinite(scales(p).delta_c) && scales(p).delta_c > Scalar(0) &&
+                             std::isfinite(scales(p).force_c) && scales(p).force_c > Scalar(0),
+                         "jkr", "surface_energy", p.surface_energy,
+                         "gives a pull-off force 3πγR* or length δ_c beyond the range of the type")});
+  }
+
+  explicit jkr(const params& p) : jkr(p, detail::unchecked_t{}) { detail::throw_if_invalid(check(p)); }
+  /// Without validation (parameters derived from validated material constants).
+  jkr(const params& p, detail::unchecked_t) noexcept : p_(p) {
+    const reduced s = scales(p);
+    a_c_ = s.a_c;
+    delta_c_ = s.delta_c;
+    f_c_ = s.force_c;
+    det_ = p.detachment == jkr_detachment::displacement_limit ? -cbrt3_sq() : Scalar(-1);
+  }
+
+  // ---- kernels (scalar) ----------------------------------------------------------------
+
+  /// Held: δ above the detachment overlap; not formed: δ > 0.
+  bool engaged(Scalar overlap, const history_type& h) const noexcept {
+    return h.formed > Scalar(0) ? detachment_overlap() < overlap : Scalar(0) < overlap;
+  }
+
+  /// N = N_el(a) + η_n0 m_eff a δ̇ while engaged (the history set), else 0 (the history reset).
+  normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+                                         history_type& h) const noexcept {
+    if (!engaged(overlap, h)) {
+      h = history_type{};
+      return {Scalar(0), Scalar(0), Scalar(0)};
+    }
+    h.formed = Scalar(1);
+    const Scalar y = reduced_root(overlap / delta_c_);
+    const Scalar y3 = y * y * y;
+    const Scalar el = f_c_ * (y3 * (y3 - Scalar(2)));  // N_el/F_c = y⁶ − 2y³
+    const Scalar c = p_.damping * effective_mass * overlap_rate;
+    const Scalar damp = c == Scalar(0) ? Scalar(0) : c * (a_c_ * (y * y));
+    return {el + damp, el, damp};
+  }
+  Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+               history_type& h) const noexcept {
+    return force_parts(overlap, overlap_rate, effective_mass, h).total;
+  }
+
+  /// N_el(δ) on the stable branch where the law acts with history h, else 0.
+  Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
+    if (!engaged(overlap, h)) return Scalar(0);
+    const Scalar y = reduced_root(overlap / delta_c_);
+    const Scalar y3 = y * y * y;
+    return f_c_ * (y3 * (y3 - Scalar(2)));
+  }
+
+  /// The contact radius a(δ) = a_c y² on the stable branch (δ ≥ −3^{2/3} δ_c; below it, and for
+  /// NaN, the radius at the end of the branch, a_c 3^{−2/3}).
+  Scalar contact_radius(Scalar overlap) const noexcept {
+    const Scalar y = reduced_root(overlap / delta_c_);
+    return a_c_ * (y * y);
+  }
+
+  /// The larger root y ≥ 3^{−1/3} of 3y⁴ − 4y = Δ (Δ = δ/δ_c), the stable branch; 3^{−1/3} for
+  /// Δ ≤ −3^{2/3} or NaN, +inf for Δ = +inf. Ferrari: the resolvent cubic m³ + (Δ/3) m − 2/9 = 0
+  /// by Cardano, y = ½[sqrt(2m) + sqrt(−2m + (8/3)/sqrt(2m))], then Newton on 3y⁴ − 4y − Δ
+  /// (convex for y > 0: a step from either side of the root lands above it, and the iterates
+  /// then fall monotonically).
+  static Scalar reduced_root(Scalar delta) noexcept {
+    using std::cbrt;
+    using std::sqrt;
+    const Scalar y_min = Scalar(1) / cbrt(Scalar(3));
+    if (!(delta > -cbrt3_sq())) return y_min;
+    if (delta == std::numeric_limits<Scalar>::infinity()) return delta;
+    Scalar y;
+    if (delta > Scalar(1000)) {
+      // 3y⁴ = Δ + 4y: two fixed-point steps from (Δ/3)^{1/4} (contraction 1/(3y³) < 5e-3).
+      const Scalar third = delta / Scalar(3);
+      y = sqrt(sqrt(third));
+      y = sqrt(sqrt(third + Scalar(4) / Scalar(3) * y));
+      y = sqrt(sqrt(third + Scalar(4) / Scalar(3) * y));
+    } else {
+      // Cardano with P = Δ/9: u³ = 1/9 + sqrt(1/81 + P³), m = u − P/u. For P ≥ 0 the
+      // difference is rewritten without cancellation, m = (2/9) u² / (u⁴ + u² P + P²)
+      // (from u⁶ − P³ = (2/9) u³).
+      const Scalar P = delta / Scalar(9);
+      const Scalar disc = Scalar(1) / Scalar(81) + P * P * P;
+      const Scalar S = sqrt(disc > Scalar(0) ? disc : Scalar(0));
+      const Scalar u = cbrt(Scalar(1) / Scalar(9) + S);
+      const Scalar u2 = u * u;
+      const Scalar m = P >= Scalar(0) ? Scalar(2) / Scalar(9) * u2 / (u2 * u2 + u2 * P + P * P)
+                                      : u - P / u;
+      const Scalar r = sqrt(Scalar(2) * m);
+      const Scalar q = Scalar(8) / Scalar(3) / r - r * r;
+      y = Scalar(0.5) * (r + sqrt(q > Scalar(0) ? q : Scalar(0)));
+    }
+    for (int it = 0; it < 2; ++it) {
+      const Scalar y3 = y * y * y;
+      const Scalar slope = Scalar(12) * y3 - Scalar(4);
+      if (!(slope > Scalar(0))) break;
+      const Scalar residual = Scalar(3) * (y3 * y) - Scalar(4) * y - delta;
+      const Scalar next = y - residual / slope;
+      if (!(next >= y_min)) break;
+      y = next;
+    }
+    return y < y_min ? y_min : y;
+  }
+
+  // ---- parameters ----------------------------------------------------------------------
+
+  const params& parameters() const noexcept { return p_; }
+  Scalar damping() const noexcept { return p_.damping; }
+  jkr_detachment detachment() const noexcept { return p_.detachment; }
+
+  // ---- closed-form analysis ------------------------------------------------------------
+
+  /// δ_c = a_c²/(3R*) = (3π²γ²R*/(16 E*²))^{1/3}, computed as R* (a_c/R*)²/3.
+  Scalar critical_overlap() const noexcept { return delta_c_; }
+  /// a_c = (9πγR*²/(4E*))^{1/3}, the contact radius at the force minimum.
+  Scalar critical_contact_radius() const noexcept { return a_c_; }
+  /// The length unit of collision_law.hpp: δ_c.
+  Scalar natural_length() const noexcept { return delta_c_; }
+
+  /// F_c = 3πγR* (the fixed-load pull-off of JKR Eq. 3), the largest tension.
+  Scalar pull_off_force() const noexcept { return f_c_; }
+  /// The adhesion of the Coulomb limit |N_el + 2 N_c| (Thornton 1991, as LAMMPS): F_c.
+  Scalar adhesion() const noexcept { return f_c_; }
+
+  /// Where a formed contact breaks: −δ_c (force_minimum) or −3^{2/3} δ_c (displacement_limit).
+  Scalar detachment_overlap() const noexcept { return det_ * delta_c_; }
+  /// The largest separation at which the law acts, −detachment_overlap().
+  Scalar interaction_range() const noexcept { return -detachment_overlap(); }
+  /// Zero elastic force: y³ = 2, δ = 4^{2/3} δ_c.
+  Scalar equilibrium_overlap() const noexcept {
+    using std::cbrt;
+    const Scalar c = cbrt(Scalar(4));
+    return c * c * delta_c_;
+  }
+
+  /// dN_el/dδ on the stable branch = (F_c/δ_c) 3y²(y³ − 1)/(2(3y³ − 1)) (+inf at the branch end).
+  Scalar stiffness_at(Scalar overlap) const noexcept {
+    const Scalar y = reduced_root(overlap / delta_c_);
+    const Scalar y3 = y * y * y;
+    return f_c_ / delta_c_ * (Scalar(3) * y * y * (y3 - Scalar(1))) /
+           (Scalar(2) * (Scalar(3) * y3 - Scalar(1)));
+  }
+
+  /// The quasi-static work to pull the pair apart from δ until the contact breaks at the
+  /// detachment overlap, −∫_{δ_det}^{δ} N_el = F_c δ_c [G(y_det) − G(y)] with
+  /// G(y) = (6/5)y¹⁰ − 4y⁷ + 2y⁴ (the antiderivative of (y⁶ − 2y³)(12y³ − 4)); 0 where the law
+  /// does not act.
+  Scalar separation_work(Scalar overlap, const history_type& h = {}) const noexcept {
+    if (!engaged(overlap, h)) return Scalar(0);
+    const Scalar y = reduced_root(overlap / delta_c_);
+    const Scalar y_det = reduced_root(det_);
+    return f_c_ * delta_c_ * (antiderivative(y_det) - antiderivative(y));
+  }
+
+ private:
+  struct reduced {
+    Scalar a_c, delta_c, force_c;
+  };
+  // a_c/R* = ((9π/4) (γ/E*)/R*)^{1/3}: a dimensionless ratio, so that nothing like γ R*² / E*
+  // under- or overflows in float for µm powders in SI units.
+  static reduced scales(const params& p) noexcept {
+    using std::cbrt;
+    const Scalar pi = detail::pi<Scalar>();
+    const Scalar ratio = cbrt(Scalar(9) / Scalar(4) * pi * (p.surface_energy / p.effective_modulus) /
+                              p.effective_radius);
+    return {p.effective_radius * ratio, p.effective_radius * (ratio * ratio) / Scalar(3),
+            Scalar(3) * pi * p.surface_energy * p.effective_radius};
+  }
+  static Scalar cbrt3_sq() noexcept {
+    using std::cbrt;
+    const Scalar c = cbrt(Scalar(3));
+    return c * c;
+  }
+  static Scalar antiderivative(Scalar y) noexcept {
+    const Scalar y3 = y * y * y;
+    return y3 * y * (Scalar(6) / Scalar(5) * y3 * y3 - Scalar(4) * y3 + Scalar(2));
+  }
+
+  params p_;
+  Scalar a_c_ = Scalar(0);
+  Scalar delta_c_ = Scalar(0);
+  Scalar f_c_ = Scalar(0);
+  Scalar det_ = Scalar(-1);
+};
+
+}  // namespace cohesive
