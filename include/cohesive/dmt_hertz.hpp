@@ -128,11 +128,8 @@ class dmt_hertz : public detail::scalar_kernels<dmt_hertz<Scalar>, Scalar, state
 
   // ---- kernels -------------------------------------------------------------------------
   // Written once, on a value type V: the scalar here, detail::lanes<Scalar> in the batch
-  // drivers (detail/lanes.hpp). The scalar overloads below are the contract's signatures.
-
-  /// The history on a value type: stateless, so the empty history for every V.
-  template <class V>
-  using history_of = history_type;
+  // drivers (detail/lanes.hpp); history_of<V> and the contract's scalar signatures come from
+  // detail::scalar_kernels.
 
   /// N = sqrt(δ) (k_n δ + m_eff γ_n δ̇) − N_c (SI Eq. 1, one square root); 0 for δ ≤ 0.
   template <class V>

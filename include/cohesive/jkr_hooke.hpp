@@ -123,11 +123,8 @@ class jkr_hooke : public detail::scalar_kernels<jkr_hooke<Scalar>, Scalar, state
 
   // ---- kernels -------------------------------------------------------------------------
   // Written once, on a value type V: the scalar here, detail::lanes<Scalar> in the batch
-  // drivers (detail/lanes.hpp). The scalar overloads below are the contract's signatures.
-
-  /// The history on a value type: stateless, so the empty history for every V.
-  template <class V>
-  using history_of = history_type;
+  // drivers (detail/lanes.hpp); history_of<V> and the contract's scalar signatures come from
+  // detail::scalar_kernels.
 
   /// Normal force N(δ, δ̇) > 0 repulsive; 0 for δ ≤ 0 (or NaN δ). `h` is unused (stateless).
   template <class V>

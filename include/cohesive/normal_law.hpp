@@ -181,6 +181,11 @@ namespace detail {
 /// for a stateless law, `force` without a history.
 template <class Law, class Scalar, class History>
 struct scalar_kernels {
+  /// The history on a value type V (the scalar, or lanes): for a stateless law the empty
+  /// history for every V (a law with a history declares its own).
+  template <class V>
+  using history_of = History;
+
   COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
                            History& h) const noexcept {
     return self().template force<Scalar>(overlap, overlap_rate, effective_mass, h);

@@ -109,6 +109,12 @@ TEMPLATE_TEST_CASE("scalar and lane instantiations of the paper's laws agree exa
   using S = TestType;
   using V = cohesive::detail::lanes<S>;
   constexpr std::size_t W = V::width;
+  // the paper's laws run in lanes wherever the type has packets (a silent fall back to the
+  // scalar path would be a loss of speed, not of results)
+  constexpr bool packets = cohesive::detail::packet_info<S>::vectorised;
+  STATIC_REQUIRE(cohesive::detail::lane_law<cohesive::jkr_hooke<S>> == packets);
+  STATIC_REQUIRE(cohesive::detail::lane_law<cohesive::dmt_hertz<S>> == packets);
+  STATIC_REQUIRE(cohesive::detail::lane_law<cohesive::dmt_hooke_hysteretic<S>> == packets);
   const cohesive::jkr_hooke<S> jkr(S(2e5), S(100), S(10));
   const cohesive::dmt_hertz<S> hertz(S(2e5), S(100), S(10));
   const cohesive::dmt_hooke_hysteretic<S> hyst(S(2e5), S(4e5), S(100), S(10));
@@ -177,12 +183,28 @@ TEMPLATE_TEST_CASE("whole contacts of both toy laws: batch_evaluate equals conta
   g.arm_j = aj.data();
   g.effective_mass = m.data();
   out.normal_force = nf.data();
-  cohesive::batch_contact_history<S, Dim> h{formed.data(), {spring[0].data(), spring[1].data(), spring[2].data()}};
+  cohesive::batch_contact_history<S, Dim> h{formed.data(),
+                                           {spring[0].data(), spring[1].data(), spring[2].data()}};
   using pull_contact = std::decay_t<decltype(pull)>;
   std::vector<typename pull_contact::history_type> scalar(n);
   using linear_contact = std::decay_t<decltype(linear)>;
   std::vector<typename linear_contact::history_type> linear_objects(n), linear_scalar(n);
   const S dt = S(1e-3);
+  // contact i of the arrays, for the scalar contact::evaluate
+  const auto contact_i = [&](std::size_t i) {
+    cohesive::contact_geometry<S, Dim> one{};
+    for (int k = 0; k < Dim; ++k) {
+      one.normal[k] = normal[k][i];
+      one.tangential_velocity[k] = vt[k][i];
+    }
+    one.overlap = d[i];
+    one.overlap_rate = rate[i];
+    one.arm_i = ai[i];
+    one.arm_j = aj[i];
+    one.effective_mass = m[i];
+    one.relative_rotation = cohesive::zero_angular<S, Dim>();
+    return one;
+  };
   for (unsigned step = 0; step < 30; ++step) {
     const auto dd = overlaps<S>(n, 100 + step);
     for (std::size_t i = 0; i < n; ++i) {
@@ -201,17 +223,7 @@ TEMPLATE_TEST_CASE("whole contacts of both toy laws: batch_evaluate equals conta
     }
     cohesive::batch_evaluate(pull, n, g, dt, h, out);
     for (std::size_t i = 0; i < n; ++i) {
-      cohesive::contact_geometry<S, Dim> one{};
-      for (int k = 0; k < Dim; ++k) {
-        one.normal[k] = normal[k][i];
-        one.tangential_velocity[k] = vt[k][i];
-      }
-      one.overlap = d[i];
-      one.overlap_rate = rate[i];
-      one.arm_i = ai[i];
-      one.arm_j = aj[i];
-      one.effective_mass = m[i];
-      one.relative_rotation = cohesive::zero_angular<S, Dim>();
+      const cohesive::contact_geometry<S, Dim> one = contact_i(i);
       const auto r = pull.evaluate(one, dt, scalar[i]);
       const S scale = S(20) + S(1e4) * std::fabs(d[i]) + S(3e3) * S(0.1);
       CHECK(close(nf[i], r.normal_force, scale));
@@ -228,17 +240,7 @@ TEMPLATE_TEST_CASE("whole contacts of both toy laws: batch_evaluate equals conta
     // the law without lane kernels, with one history object per contact
     cohesive::batch_evaluate(linear, n, g, dt, linear_objects.data(), out);
     for (std::size_t i = 0; i < n; ++i) {
-      cohesive::contact_geometry<S, Dim> one{};
-      for (int k = 0; k < Dim; ++k) {
-        one.normal[k] = normal[k][i];
-        one.tangential_velocity[k] = vt[k][i];
-      }
-      one.overlap = d[i];
-      one.overlap_rate = rate[i];
-      one.arm_i = ai[i];
-      one.arm_j = aj[i];
-      one.effective_mass = m[i];
-      one.relative_rotation = cohesive::zero_angular<S, Dim>();
+      const cohesive::contact_geometry<S, Dim> one = contact_i(i);
       const auto r = linear.evaluate(one, dt, linear_scalar[i]);
       CHECK(nf[i] == r.normal_force);
       for (int k = 0; k < Dim; ++k) CHECK(force[k][i] == r.force[k]);
@@ -278,7 +280,8 @@ TEST_CASE("a host's pair loop with a law acting beyond contact", "[generic][pair
                                        f1.data(), t1.data()};
   cohesive::batch_atoms<S, Dim> atoms2{x.data(), v.data(), w.data(), r.data(), mass.data(),
                                        f2.data(), t2.data()};
-  cohesive::batch_contact_history<S, Dim> h{formed.data(), {spring[0].data(), spring[1].data(), spring[2].data()}};
+  cohesive::batch_contact_history<S, Dim> h{formed.data(),
+                                           {spring[0].data(), spring[1].data(), spring[2].data()}};
   cohesive::batch_evaluate_pairs(c, n, first.data(), second.data(), atoms1, 1e-3, h);
   cohesive::batch_evaluate_pairs(c, n, first.data(), second.data(), atoms2, 1e-3, objects.data());
   std::size_t held = 0;
