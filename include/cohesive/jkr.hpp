@@ -85,9 +85,11 @@ class jkr {
                          "gives a pull-off force 3πγR* or length δ_c beyond the range of the type")});
   }
 
-  explicit jkr(const params& p) : jkr(p, detail::unchecked_t{}) { detail::throw_if_invalid(check(p)); }
+  explicit jkr(const params& p) : jkr(p, detail::unchecked_t{}) {
+    detail::throw_if_invalid(check(p));
+  }
   /// Without validation (parameters derived from validated material constants).
-  jkr(const params& p, detail::unchecked_t) noexcept : p_(p) {
+  COHESIVE_HD jkr(const params& p, detail::unchecked_t) noexcept : p_(p) {
     const reduced s = scales(p);
     a_c_ = s.a_c;
     delta_c_ = s.delta_c;
@@ -98,13 +100,14 @@ class jkr {
   // ---- kernels (scalar) ----------------------------------------------------------------
 
   /// Held: δ above the detachment overlap; not formed: δ > 0.
-  bool engaged(Scalar overlap, const history_type& h) const noexcept {
+  COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
     return h.formed > Scalar(0) ? detachment_overlap() < overlap : Scalar(0) < overlap;
   }
 
   /// N = N_el(a) + η_n0 m_eff a δ̇ while engaged (the history set), else 0 (the history reset).
-  normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                                         history_type& h) const noexcept {
+  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
+                                                     Scalar effective_mass,
+                                                     history_type& h) const noexcept {
     if (!engaged(overlap, h)) {
       h = history_type{};
       return {Scalar(0), Scalar(0), Scalar(0)};
@@ -117,13 +120,13 @@ class jkr {
     const Scalar damp = c == Scalar(0) ? Scalar(0) : c * (a_c_ * (y * y));
     return {el + damp, el, damp};
   }
-  Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-               history_type& h) const noexcept {
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
+                           history_type& h) const noexcept {
     return force_parts(overlap, overlap_rate, effective_mass, h).total;
   }
 
   /// N_el(δ) on the stable branch where the law acts with history h, else 0.
-  Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
+  COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
     if (!engaged(overlap, h)) return Scalar(0);
     const Scalar y = reduced_root(overlap / delta_c_);
     const Scalar y3 = y * y * y;
@@ -132,7 +135,7 @@ class jkr {
 
   /// The contact radius a(δ) = a_c y² on the stable branch (δ ≥ −3^{2/3} δ_c; below it, and for
   /// NaN, the radius at the end of the branch, a_c 3^{−2/3}).
-  Scalar contact_radius(Scalar overlap) const noexcept {
+  COHESIVE_HD Scalar contact_radius(Scalar overlap) const noexcept {
     const Scalar y = reduced_root(overlap / delta_c_);
     return a_c_ * (y * y);
   }
@@ -142,12 +145,12 @@ class jkr {
   /// by Cardano, y = ½[sqrt(2m) + sqrt(−2m + (8/3)/sqrt(2m))], then Newton on 3y⁴ − 4y − Δ
   /// (convex for y > 0: a step from either side of the root lands above it, and the iterates
   /// then fall monotonically).
-  static Scalar reduced_root(Scalar delta) noexcept {
+  COHESIVE_HD static Scalar reduced_root(Scalar delta) noexcept {
     using std::cbrt;
     using std::sqrt;
     const Scalar y_min = Scalar(1) / cbrt(Scalar(3));
     if (!(delta > -cbrt3_sq())) return y_min;
-    if (delta == std::numeric_limits<Scalar>::infinity()) return delta;
+    if (!(delta - delta == Scalar(0))) return delta;  // +inf (NaN returned above)
     Scalar y;
     if (delta > Scalar(1000)) {
       // 3y⁴ = Δ + 4y: two fixed-point steps from (Δ/3)^{1/4} (contraction 1/(3y³) < 5e-3).
@@ -185,7 +188,7 @@ class jkr {
   // ---- parameters ----------------------------------------------------------------------
 
   const params& parameters() const noexcept { return p_; }
-  Scalar damping() const noexcept { return p_.damping; }
+  COHESIVE_HD Scalar damping() const noexcept { return p_.damping; }
   jkr_detachment detachment() const noexcept { return p_.detachment; }
 
   // ---- closed-form analysis ------------------------------------------------------------
@@ -198,14 +201,14 @@ class jkr {
   Scalar natural_length() const noexcept { return delta_c_; }
 
   /// F_c = 3πγR* (the fixed-load pull-off of JKR Eq. 3), the largest tension.
-  Scalar pull_off_force() const noexcept { return f_c_; }
+  COHESIVE_HD Scalar pull_off_force() const noexcept { return f_c_; }
   /// The adhesion of the Coulomb limit |N_el + 2 N_c| (Thornton 1991, as LAMMPS): F_c.
-  Scalar adhesion() const noexcept { return f_c_; }
+  COHESIVE_HD Scalar adhesion() const noexcept { return f_c_; }
 
   /// Where a formed contact breaks: −δ_c (force_minimum) or −3^{2/3} δ_c (displacement_limit).
-  Scalar detachment_overlap() const noexcept { return det_ * delta_c_; }
+  COHESIVE_HD Scalar detachment_overlap() const noexcept { return det_ * delta_c_; }
   /// The largest separation at which the law acts, −detachment_overlap().
-  Scalar interaction_range() const noexcept { return -detachment_overlap(); }
+  COHESIVE_HD Scalar interaction_range() const noexcept { return -detachment_overlap(); }
   /// Zero elastic force: y³ = 2, δ = 4^{2/3} δ_c.
   Scalar equilibrium_overlap() const noexcept {
     using std::cbrt;
@@ -238,7 +241,7 @@ class jkr {
   };
   // a_c/R* = ((9π/4) (γ/E*)/R*)^{1/3}: a dimensionless ratio, so that nothing like γ R*² / E*
   // under- or overflows in float for µm powders in SI units.
-  static reduced scales(const params& p) noexcept {
+  COHESIVE_HD static reduced scales(const params& p) noexcept {
     using std::cbrt;
     const Scalar pi = detail::pi<Scalar>();
     const Scalar ratio = cbrt(Scalar(9) / Scalar(4) * pi * (p.surface_energy / p.effective_modulus) /
@@ -246,7 +249,7 @@ class jkr {
     return {p.effective_radius * ratio, p.effective_radius * (ratio * ratio) / Scalar(3),
             Scalar(3) * pi * p.surface_energy * p.effective_radius};
   }
-  static Scalar cbrt3_sq() noexcept {
+  COHESIVE_HD static Scalar cbrt3_sq() noexcept {
     using std::cbrt;
     const Scalar c = cbrt(Scalar(3));
     return c * c;

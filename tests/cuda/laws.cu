@@ -1,4 +1,4 @@
-// Compile-only CUDA check of the scalar normal laws (no GPU needed; ctest: cuda_compile_laws).
+// Compile-only CUDA check of the normal laws (no GPU needed; ctest: cuda_compile_laws).
 // Built by nvcc with `-Werror all-warnings`, so a kernel that calls a host-only function, or any
 // other construct nvcc warns about, fails the build. Each law's force() (with the history where
 // the law has one) and elastic_force() are called from __global__ functions for float and
@@ -6,6 +6,7 @@
 // and travel to the device by value, as kernel arguments.
 #include <cohesive/dmt_hertz.hpp>
 #include <cohesive/dmt_hooke_hysteretic.hpp>
+#include <cohesive/jkr.hpp>
 #include <cohesive/jkr_hooke.hpp>
 
 #include <type_traits>
@@ -37,6 +38,8 @@ static_assert(device_copyable<cohesive::dmt_hertz<float>>, "dmt_hertz");
 static_assert(device_copyable<cohesive::dmt_hertz<double>>, "dmt_hertz");
 static_assert(device_copyable<cohesive::dmt_hooke_hysteretic<float>>, "dmt_hooke_hysteretic");
 static_assert(device_copyable<cohesive::dmt_hooke_hysteretic<double>>, "dmt_hooke_hysteretic");
+static_assert(device_copyable<cohesive::jkr<float>>, "jkr");
+static_assert(device_copyable<cohesive::jkr<double>>, "jkr");
 
 /// A stateless law: force() without and with its (empty) history, elastic_force() without and
 /// with the history argument.
@@ -62,6 +65,23 @@ __global__ void history_kernel(Law law, contacts<Law> c) {
   c.force[i] = law.force(d, c.overlap_rate[i], c.effective_mass[i], h);
   c.history[i] = h;
 }
+
+/// A law that acts beyond contact (full JKR): whether it acts, the force with its history, the
+/// contact radius.
+template <class Law>
+__global__ void beyond_contact_kernel(Law law, contacts<Law> c) {
+  const int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  if (i >= c.count) return;
+  typename Law::history_type h = c.history[i];
+  const auto d = c.overlap[i];
+  c.branch[i] = static_cast<int>(law.engaged(d, h));
+  c.elastic_force[i] = law.elastic_force(d, h) + law.contact_radius(d);
+  c.force[i] = law.force(d, c.overlap_rate[i], c.effective_mass[i], h);
+  c.history[i] = h;
+}
+template __global__ void beyond_contact_kernel(cohesive::jkr<float>, contacts<cohesive::jkr<float>>);
+template __global__ void beyond_contact_kernel(cohesive::jkr<double>,
+                                               contacts<cohesive::jkr<double>>);
 
 template __global__ void stateless_kernel(cohesive::jkr_hooke<float>,
                                           contacts<cohesive::jkr_hooke<float>>);
