@@ -2,7 +2,8 @@
 # Before/after timings of bench_matrix for two revisions of the library, in one interleaved run:
 # builds bench_matrix at each revision (git worktrees, Release, the same flags), then runs the
 # two binaries in turn, ROUNDS times each, alternating, with the same filter, and prints per
-# row and variant the ratio of the medians (after/before) and its spread over the rounds.
+# row and variant the ratio of the medians (after/before) and its spread over the rounds, then
+# for the AFTER build the ratio library/hand of each row (and the other hand-written variants).
 #
 #   benchmarks/compare_revisions.sh BEFORE AFTER [build_root]
 #
@@ -63,4 +64,17 @@ for name in before[0]:
         ratios = [x / y for x, y in zip(a, b)]
         print(f"| {name} | {key[:-3]} | {statistics.median(b):.3f} | {statistics.median(a):.3f} | "
               f"{statistics.median(ratios):.3f} | {min(ratios):.2f}–{max(ratios):.2f} |")
+print()
+print("AFTER: the library against the hand-written variants, medians over the rounds")
+print("| row | library/hand | range | library ns | hand ns | batch ns | hand_clamp ns | hand_textbook ns |")
+print("|---|---|---|---|---|---|---|---|")
+for name in after[0]:
+    row = after[0][name]
+    if "hand_ns" not in row or "library_ns" not in row:
+        continue
+    r = [x[name]["library_ns"] / x[name]["hand_ns"] for x in after]
+    med = lambda k: statistics.median(x[name][k] for x in after) if k in row else float("nan")
+    print(f"| {name} | {statistics.median(r):.3f} | {min(r):.2f}–{max(r):.2f} | "
+          f"{med('library_ns'):.3f} | {med('hand_ns'):.3f} | {med('batch_ns'):.3f} | "
+          f"{med('hand_clamp_ns'):.3f} | {med('hand_textbook_ns'):.3f} |")
 EOF

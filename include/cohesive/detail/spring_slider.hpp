@@ -12,7 +12,7 @@
 // The plain formulas square the lengths. Where a square under- or overflows (float lengths below
 // 1.1e-19 or above 1.8e19, double below 1e-154 or above 1e154, see math.hpp's square_range) the
 // scalar code takes the scaled forms of coulomb.hpp at that point. Lanes keep the plain
-// formulas (the checks would cost them a quarter of their time): there the batch results agree
+// formulas (the checks cost the lanes much of their speed): there the batch results agree
 // with the scalar ones wherever those squares are representable, a documented limit of the
 // batch drivers (docs/robustness.md).
 #pragma once
