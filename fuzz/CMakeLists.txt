@@ -2,6 +2,7 @@
 # compiler is Clang; fuzz/run_fuzzers.sh builds and runs them without CMake as well.
 #
 #   fuzz_normal_laws   the three scalar laws, float and double, long sequences on one history
+#   fuzz_peer_laws     the laws of the peer codes (full JKR, ...), the same way
 #   fuzz_contact       composed contacts, 2D and 3D, tangential + rolling + twisting parts
 #   fuzz_batch         batch_force against the scalar kernels
 #   fuzz_pairs         batch_evaluate_pairs on arbitrary scenes and pair lists
@@ -31,6 +32,7 @@ function(cohesive_add_fuzzer name)
 endfunction()
 
 cohesive_add_fuzzer(fuzz_normal_laws)
+cohesive_add_fuzzer(fuzz_peer_laws)
 if(COHESIVE_WITH_EIGEN)
   cohesive_add_fuzzer(fuzz_contact)
   cohesive_add_fuzzer(fuzz_batch)

@@ -2,7 +2,7 @@
 # Builds the libFuzzer harnesses with clang++ (AddressSanitizer + UndefinedBehaviorSanitizer,
 # no recovery, -g -O1) in their own build directory and runs each for N seconds.
 #
-#   bash fuzz/run_fuzzers.sh [SECONDS] [NAME...]      # default 10 s each, all five harnesses
+#   bash fuzz/run_fuzzers.sh [SECONDS] [NAME...]      # default 10 s each, all six harnesses
 #
 # Environment: CXX (default clang++), BUILD_DIR (default build-fuzz), JOBS (libFuzzer -fork
 # workers per harness, default 1: in-process), FUZZ_ARGS (extra libFuzzer options), STRICT=1
@@ -17,7 +17,7 @@ root="$(cd "$here/.." && pwd)"
 seconds="${1:-10}"
 shift || true
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(fuzz_normal_laws fuzz_batch fuzz_pairs fuzz_contact fuzz_collision)
+[ ${#names[@]} -gt 0 ] || names=(fuzz_normal_laws fuzz_peer_laws fuzz_batch fuzz_pairs fuzz_contact fuzz_collision)
 cxx="${CXX:-clang++}"
 case "$(basename "$cxx")" in clang++*) ;; *) cxx=clang++ ;; esac
 build="${BUILD_DIR:-$root/build-fuzz}"

@@ -37,6 +37,13 @@ if(COHESIVE_BUILD_TESTS AND COHESIVE_LMP AND COHESIVE_MPIRUN)
            COMMAND bash ${checks}/dmt_collision.sh ${COHESIVE_LMP} $<TARGET_FILE:lmp_cohesive> ${work})
   add_test(NAME lammps_oblique_collision
            COMMAND bash ${checks}/oblique_collision.sh ${COHESIVE_LMP} $<TARGET_FILE:lmp_cohesive> ${work})
+  if(TARGET cohesive::collision)  # the full JKR check needs critical_velocity (GSL)
+    add_executable(jkr_reference checks/jkr_reference.cpp)
+    target_link_libraries(jkr_reference PRIVATE cohesive::cohesive cohesive::collision cohesive_warnings)
+    add_test(NAME lammps_jkr
+             COMMAND bash ${checks}/jkr_lammps.sh ${COHESIVE_LMP} $<TARGET_FILE:jkr_reference> ${work})
+    set_tests_properties(lammps_jkr PROPERTIES TIMEOUT 300)
+  endif()
   add_test(NAME lammps_block_ranks
            COMMAND bash ${checks}/block_ranks.sh ${COHESIVE_MPIRUN} $<TARGET_FILE:lmp_cohesive> ${work})
   set_tests_properties(lammps_dmt_collision lammps_oblique_collision lammps_block_ranks

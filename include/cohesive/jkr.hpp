@@ -31,7 +31,9 @@
 // law has no history_of and the batch drivers evaluate it pair by pair (scalar).
 //
 // Out of domain: the kernels are total: NaN δ gives 0 and resets the history, δ = +inf gives
-// +inf (no NaN from the dashpot when η_n0 m_eff δ̇ = 0).
+// +inf; the dashpot is 0 where η_n0, η_n0 m_eff δ̇ or a is 0 (also by underflow), so finite
+// inputs never give NaN. N_el = F_c y³(y³ − 2) is multiplied in the order that stays finite
+// wherever the product is (tiny F_c with huge y, huge F_c at y³ = 2).
 #pragma once
 
 #include <cmath>
@@ -39,6 +41,7 @@
 
 #include "config.hpp"
 #include "errors.hpp"
+#include "material.hpp"
 #include "math.hpp"
 #include "normal_law.hpp"
 
@@ -97,6 +100,39 @@ class jkr {
     det_ = p.detachment == jkr_detachment::displacement_limit ? -cbrt3_sq() : Scalar(-1);
   }
 
+  /// Material constants from which each pair's law follows with its effective radius R*
+  /// (pair_law.hpp), as LAMMPS's `jkr` model with `damping viscoelastic`: E*, the surface energy
+  /// (γ of one surface, or w = 2γ as constructed: material.hpp), η_n0 and the detachment rule.
+  struct material {
+    Scalar effective_modulus;                   ///< E* [pressure], > 0
+    surface_energy<Scalar> energy;              ///< γ of one surface, > 0 here
+    Scalar viscoelastic_coefficient = Scalar(0);  ///< η_n0 [1/(time length)], >= 0
+    jkr_detachment detachment = jkr_detachment::force_minimum;
+  };
+  static parameter_check check_material(const material& m) noexcept {
+    return detail::first_violation(
+        {detail::require_positive_finite("jkr", "effective_modulus", m.effective_modulus),
+         detail::require_positive_finite("jkr", "surface_energy", m.energy.gamma()),
+         detail::require_nonnegative_finite("jkr", "viscoelastic_coefficient",
+                                            m.viscoelastic_coefficient),
+         detail::require(m.detachment == jkr_detachment::force_minimum ||
+                             m.detachment == jkr_detachment::displacement_limit,
+                         "jkr", "detachment", static_cast<int>(m.detachment),
+                         "must be force_minimum or displacement_limit")});
+  }
+  /// The law of a pair of effective radius R* (> 0, finite, with 3πγR* and δ_c representable:
+  /// not checked here).
+  COHESIVE_HD static jkr at_radius(const material& m, Scalar effective_radius) noexcept {
+    return jkr(params{m.effective_modulus, effective_radius, m.energy.gamma(),
+                      m.viscoelastic_coefficient, m.detachment},
+               detail::unchecked_t{});
+  }
+  /// The same law for one R*, validated (the name every law of this library shares).
+  static jkr from_material(const material& m, Scalar effective_radius) {
+    detail::throw_if_invalid(check_material(m));
+    return jkr(at_radius(m, effective_radius).parameters());
+  }
+
   // ---- kernels (scalar) ----------------------------------------------------------------
 
   /// Held: δ above the detachment overlap; not formed: δ > 0.
@@ -115,9 +151,13 @@ class jkr {
     h.formed = Scalar(1);
     const Scalar y = reduced_root(overlap / delta_c_);
     const Scalar y3 = y * y * y;
-    const Scalar el = f_c_ * (y3 * (y3 - Scalar(2)));  // N_el/F_c = y⁶ − 2y³
-    const Scalar c = p_.damping * effective_mass * overlap_rate;
-    const Scalar damp = c == Scalar(0) ? Scalar(0) : c * (a_c_ * (y * y));
+    const Scalar el = elastic_of(y3);
+    // No dashpot where η_n0, η_n0 m_eff δ̇ (underflowing) or a (where a_c underflows) is 0:
+    // never inf·0.
+    const Scalar a = a_c_ * (y * y);
+    const Scalar c =
+        p_.damping == Scalar(0) ? Scalar(0) : p_.damping * (effective_mass * overlap_rate);
+    const Scalar damp = c == Scalar(0) || a == Scalar(0) ? Scalar(0) : c * a;
     return {el + damp, el, damp};
   }
   COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
@@ -130,7 +170,7 @@ class jkr {
     if (!engaged(overlap, h)) return Scalar(0);
     const Scalar y = reduced_root(overlap / delta_c_);
     const Scalar y3 = y * y * y;
-    return f_c_ * (y3 * (y3 - Scalar(2)));
+    return elastic_of(y3);
   }
 
   /// The contact radius a(δ) = a_c y² on the stable branch (δ ≥ −3^{2/3} δ_c; below it, and for
@@ -253,6 +293,12 @@ class jkr {
     using std::cbrt;
     const Scalar c = cbrt(Scalar(3));
     return c * c;
+  }
+  /// N_el = F_c y³ (y³ − 2), multiplied in the order that cannot overflow where the product
+  /// is finite: F_c (y³ (y³ − 2)) for F_c > 1, (F_c y³)(y³ − 2) otherwise.
+  COHESIVE_HD Scalar elastic_of(Scalar y3) const noexcept {
+    const Scalar t = y3 - Scalar(2);
+    return f_c_ > Scalar(1) ? f_c_ * (y3 * t) : (f_c_ * y3) * t;
   }
   static Scalar antiderivative(Scalar y) noexcept {
     const Scalar y3 = y * y * y;

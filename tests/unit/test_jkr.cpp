@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <cohesive/collision.hpp>
 #include <cohesive/jkr.hpp>
+#include <cohesive/pair_law.hpp>
 #include <cohesive/pairs.hpp>
 
 #include <cmath>
@@ -275,6 +276,50 @@ TEST_CASE("jkr: validation names the field", "[jkr]") {
   CHECK_THROWS_AS(jkr<float>(jkr<float>::params{1e30f, 1e30f, 1e30f}), cohesive::invalid_parameter);
   CHECK(std::string(jkr<float>::check(jkr<float>::params{1e30f, 1e30f, 1e30f}).field) ==
         "surface_energy");
+}
+
+TEST_CASE("jkr: pair_law and from_material give the law of the params, gamma per surface",
+          "[jkr]") {
+  using J = jkr<double>;
+  const J::material m{1e9, cohesive::surface_energy<double>::per_surface(0.04), 2e6,
+                      jkr_detachment::displacement_limit};
+  const cohesive::pair_law<J> per_pair(m);
+  for (const double given : {1e-7, 3e-4, 0.5}) {
+    // Opaque to the compiler: a cbrt folded at compile time (correctly rounded) may differ by
+    // an ulp from the library call at run time, which both laws below use.
+    volatile double opaque = given;
+    const double r = opaque;
+    const J direct(J::params{1e9, r, 0.04, 2e6, jkr_detachment::displacement_limit});
+    const J viaPair = per_pair(r), viaMaterial = J::from_material(m, r);
+    for (const J* l : {&viaPair, &viaMaterial}) {
+      CHECK(l->pull_off_force() == direct.pull_off_force());
+      CHECK(l->critical_overlap() == direct.critical_overlap());
+      CHECK(l->detachment_overlap() == direct.detachment_overlap());
+      CHECK(l->damping() == direct.damping());
+    }
+    // The pull-off force is 3πγR* with γ the energy of ONE surface: a work of adhesion w
+    // builds the same law from w = 2γ, not from γ = w.
+    const J::material mw{1e9, cohesive::surface_energy<double>::from_work_of_adhesion(0.08), 2e6,
+                         jkr_detachment::displacement_limit};
+    CHECK(J::from_material(mw, r).pull_off_force() == direct.pull_off_force());
+    CHECK(std::fabs(direct.pull_off_force() / (3 * std::acos(-1.0) * 0.04 * r) - 1) < 1e-15);
+  }
+  const auto field_of = [](const J::material& bad) -> std::string {
+    try {
+      const cohesive::pair_law<J> p(bad);
+      (void)p;
+    } catch (const cohesive::invalid_parameter& e) {
+      return e.field();
+    }
+    return "";
+  };
+  CHECK(field_of(J::material{-1, cohesive::surface_energy<double>::per_surface(0.04)}) ==
+        "effective_modulus");
+  CHECK(field_of(J::material{1, cohesive::surface_energy<double>::per_surface(0)}) ==
+        "surface_energy");
+  CHECK(field_of(J::material{1, cohesive::surface_energy<double>::per_surface(1), -2}) ==
+        "viscoelastic_coefficient");
+  CHECK_THROWS_AS(J::from_material(m, -1.0), cohesive::invalid_parameter);
 }
 
 TEST_CASE("jkr: separation work against an independent quadrature", "[jkr]") {
