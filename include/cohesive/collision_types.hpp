@@ -80,7 +80,12 @@ struct critical_velocity_options {
   double integration_tolerance = 0;   ///< 0: chosen as 1e-3 × relative_tolerance, within [1e-13, 1e-6]
   double scan_min = 1e-4;             ///< scan range, in units of the law's natural velocity
   double scan_max = 1e4;
-  int points_per_decade = 3;          ///< scan resolution: a window narrower than this may be missed
+  int points_per_decade = 3;          ///< scan resolution (see window_searches)
+  /// Narrow windows: at most this many interior extrema of the escape margin on the scan grid
+  /// (a dip towards sticking between two separated points, or a bump towards separation between
+  /// two stuck ones) are searched by golden section for a hidden sign change; a window narrower
+  /// than the grid is then found wherever the grid sees its dip. 0: the grid alone.
+  int window_searches = 8;
   ode_stepper stepper = ode_stepper::automatic;
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "collide.hpp"
@@ -127,6 +128,57 @@ refined refine_threshold(const Law& law, double m, const collision_options& co,
   return refined_threshold(illinois(margin, std::log(a), std::log(b), fa, fb, io, ignore));
 }
 
+/// An interior extremum of the escape margin on the grid that may hide a window: a local
+/// minimum of a separated (g ≥ 0) stretch or a local maximum of a stuck (g < 0) one.
+struct grid_extremum {
+  std::size_t k;    ///< grid index of the extremum
+  double depth;     ///< |g| there, normalised: the smallest first
+};
+
+/// The candidates of `window_searches`, those nearest a sign change first.
+inline std::vector<grid_extremum> window_candidates(const std::vector<double>& gs,
+                                                    std::size_t limit) {
+  std::vector<grid_extremum> out;
+  for (std::size_t k = 1; k + 1 < gs.size(); ++k) {
+    const bool sep = !(gs[k] < 0);
+    if (sep != !(gs[k - 1] < 0) || sep != !(gs[k + 1] < 0)) continue;  // a switch is seen anyway
+    const bool dip = sep ? gs[k] <= gs[k - 1] && gs[k] <= gs[k + 1] && gs[k] < std::max(gs[k - 1], gs[k + 1])
+                         : gs[k] >= gs[k - 1] && gs[k] >= gs[k + 1] && gs[k] > std::min(gs[k - 1], gs[k + 1]);
+    if (dip) out.push_back(grid_extremum{k, std::fabs(gs[k])});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const grid_extremum& a, const grid_extremum& b) { return a.depth < b.depth; });
+  if (out.size() > limit) out.resize(limit);
+  return out;
+}
+
+/// Golden-section search in ln v on [a, b] (containing the grid extremum) for the extreme of
+/// sign·g (sign = +1: the minimum of a separated stretch, −1: the maximum of a stuck one),
+/// stopping at the first point of the other sign or when the bracket is relative_tolerance
+/// wide. Returns (v, g) at the best point.
+template <class Law>
+std::pair<double, double> hidden_switch(const Law& law, double m, const collision_options& co,
+                                        double relative_tolerance, double a, double b, double sign,
+                                        unsigned long& count) {
+  const double phi = 0.5 * (std::sqrt(5.0) - 1);
+  double lo = std::log(a), hi = std::log(b);
+  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+  double f1 = sign * escape_margin(law, m, std::exp(x1), co, count);
+  double f2 = sign * escape_margin(law, m, std::exp(x2), co, count);
+  while (f1 >= 0 && f2 >= 0 && hi - lo > relative_tolerance) {
+    if (f1 <= f2) {
+      hi = x2; x2 = x1; f2 = f1;
+      x1 = hi - phi * (hi - lo);
+      f1 = sign * escape_margin(law, m, std::exp(x1), co, count);
+    } else {
+      lo = x1; x1 = x2; f1 = f2;
+      x2 = lo + phi * (hi - lo);
+      f2 = sign * escape_margin(law, m, std::exp(x2), co, count);
+    }
+  }
+  return f1 <= f2 ? std::make_pair(std::exp(x1), sign * f1) : std::make_pair(std::exp(x2), sign * f2);
+}
+
 /// Error of v_c: the final bracket plus the root shift when the collision at v_c is
 /// re-integrated 10x more loosely, |g_loose(v_c) − g(v_c)| over the secant slope of g across
 /// the bracket: for a convergent integration the error at the working tolerance is below the
@@ -153,8 +205,9 @@ double threshold_error(const Law& law, double m, const collision_options& co, co
 /// The critical relative impact velocity below which two identical particles stay glued
 /// (SI 9), for any normal law (collision_law.hpp), by a logarithmic scan of the escape margin
 /// over [scan_min, scan_max] natural velocities (collision_law::natural_velocity; this also
-/// checks whether the sticking set is one interval), then a bracketed root search (Illinois)
-/// on each switch found. `error_estimate` adds the final bracket width and the shift of the
+/// checks whether the sticking set is one interval), a golden-section search at the interior
+/// extrema of the margin on that grid for windows narrower than its spacing
+/// (options.window_searches), then a bracketed root search (Illinois) on each switch found. `error_estimate` adds the final bracket width and the shift of the
 /// root when the collision is re-integrated 10× more loosely.
 /// Without adhesion (law.adhesion() <= 0) no collision is integrated: the answer is
 /// never_sticks (v_c = 0), except for an overdamped linear law (Hookean, Q ≤ 1/(2√2)), which
@@ -182,6 +235,19 @@ critical_velocity_result critical_velocity(const Law& law, double particle_mass,
     const auto k = static_cast<std::size_t>(i);
     vs[k] = res.scan_min * std::pow(options.scan_max / options.scan_min, double(i) / double(n - 1));
     gs[k] = detail::escape_margin(law, particle_mass, vs[k], co, res.collisions);
+  }
+
+  // Windows narrower than the grid: a hidden sign change near an interior extremum of g.
+  for (const detail::grid_extremum& e :
+       detail::window_candidates(gs, static_cast<std::size_t>(std::max(0, options.window_searches)))) {
+    const double sign = gs[e.k] < 0 ? -1.0 : 1.0;
+    const std::pair<double, double> best = detail::hidden_switch(
+        law, particle_mass, co, options.relative_tolerance, vs[e.k - 1], vs[e.k + 1], sign,
+        res.collisions);
+    if ((best.second < 0) == (gs[e.k] < 0)) continue;  // no switch there
+    const auto at = std::upper_bound(vs.begin(), vs.end(), best.first) - vs.begin();
+    vs.insert(vs.begin() + at, best.first);
+    gs.insert(gs.begin() + at, best.second);
   }
 
   std::vector<detail::refined> brackets;
