@@ -12,7 +12,9 @@
 //
 // Where the normal law is not engaged (normal_law.hpp: δ ≤ 0 for the paper's laws), it returns
 // zeros and resets every part's history. While it is engaged, the parts act, also beyond contact
-// for a law that holds its contact in tension below δ = 0.
+// for a law that holds its contact in tension below δ = 0, unless the law says the grains do not
+// touch (`touching`, normal_law.hpp: a liquid bridge across a gap): then the normal force acts
+// alone and the frictional parts' histories are reset.
 //
 // Parts that are `no_part` cost no bytes in `history_type` (empty-base optimisation: each part's
 // history is a distinct base, empty ones take no room) and no instructions.
@@ -173,6 +175,9 @@ class contact {
       h = history_type{};
       return r;
     }
+    // Friction needs touching grains (normal_law.hpp; engaged unless the law says otherwise),
+    // judged, like engaged, on the history before this evaluation.
+    const bool touch = touching(normal_, g.overlap, hn);
     // 1. normal
     if constexpr (Power && detail::has_hysteresis_power<Normal>::value)
       power->hysteresis = normal_.hysteresis_power(g.overlap, g.overlap_rate, hn);
@@ -182,6 +187,17 @@ class contact {
     r.normal_force = n.total;
     r.force = n.total * g.normal;
     const S adhesion = normal_.adhesion();
+    if (!touch) {
+      // Held across a gap (a liquid bridge, an adhesion acting on approach): the normal force
+      // acts, the frictional parts do not, and their springs are released as at a break.
+      if constexpr (Power) {
+        if (dt > S(0)) release_springs(h, S(1) / dt, *power);
+      }
+      static_cast<typename history_type::tangential_slot&>(h) = {};
+      static_cast<typename history_type::rolling_slot&>(h) = {};
+      static_cast<typename history_type::twisting_slot&>(h) = {};
+      return r;
+    }
     // 2. tangential
     if constexpr (!detail::is_none<Tangential>) {
       S* p = Power ? &power->tangential : nullptr;

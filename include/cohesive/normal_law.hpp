@@ -233,6 +233,30 @@ COHESIVE_HD COHESIVE_INLINE auto engaged(const Law& law, const V& overlap, const
   }
 }
 
+namespace detail {
+
+template <class Law, class V, class H, class = void>
+struct has_touching : std::false_type {};
+template <class Law, class V, class H>
+struct has_touching<Law, V, H,
+                    std::void_t<decltype(std::declval<const Law&>().touching(
+                        std::declval<const V&>(), std::declval<const H&>()))>> : std::true_type {};
+
+}  // namespace detail
+
+/// Whether the grains touch at overlap δ with history `h` (before this evaluation), so that the
+/// frictional parts of a contact (tangential, rolling, twisting) act: `law.touching(δ, h)` when
+/// the law says, else `engaged(law, δ, h)`. A law that pulls across a gap (a liquid bridge, an
+/// adhesion acting on approach) answers δ > 0: the normal force acts, friction does not.
+template <class Law, class V, class H>
+COHESIVE_HD COHESIVE_INLINE auto touching(const Law& law, const V& overlap, const H& h) noexcept {
+  if constexpr (detail::has_touching<Law, V, H>::value) {
+    return law.touching(overlap, h);
+  } else {
+    return engaged(law, overlap, h);
+  }
+}
+
 /// Whether the law acts beyond contact at all (a range, or a history-held contact).
 template <class Law>
 constexpr bool acts_beyond_contact =
