@@ -3,6 +3,8 @@
 # laws_table        the derived quantities of the three normal laws for the paper's typical
 #                   parameters, and the CSV files behind docs/models.md (Fig. S1, Fig. S2 loop)
 # binary_collision  collisions and critical sticking velocities (docs/collision.md; needs GSL)
+# restitution_table restitution against impact speed and the sticking thresholds of every law,
+#                   and the damping rules for a target restitution (docs/collision.md; GSL)
 # flow_analysis     effective adhesion, rheology and coarse-graining (docs/analysis.md; Eigen)
 # oblique_collision a full contact: normal, tangential and rolling parts (Eigen)
 # mini_dem/         a small DEM host: a 2D/3D cohesive layer on a rough incline (Eigen;
@@ -13,8 +15,10 @@ target_link_libraries(laws_table PRIVATE cohesive::cohesive cohesive_warnings)
 if(TARGET cohesive::collision)
   add_executable(binary_collision binary_collision.cpp)
   target_link_libraries(binary_collision PRIVATE cohesive::collision cohesive_warnings)
+  add_executable(restitution_table restitution_table.cpp)
+  target_link_libraries(restitution_table PRIVATE cohesive::collision cohesive_warnings)
 else()
-  message(STATUS "cohesive: GSL not found; example binary_collision skipped")
+  message(STATUS "cohesive: GSL not found; examples binary_collision, restitution_table skipped")
 endif()
 
 if(COHESIVE_WITH_EIGEN)
@@ -39,4 +43,7 @@ if(COHESIVE_BUILD_TESTS)
       add_test(NAME smoke_example_${example} COMMAND ${example} ${out})
     endif()
   endforeach()
+  if(TARGET restitution_table)
+    add_test(NAME smoke_example_restitution_table COMMAND restitution_table 10)
+  endif()
 endif()
