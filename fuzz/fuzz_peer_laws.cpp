@@ -1,5 +1,8 @@
 // fuzz/fuzz_peer_laws.cpp: the normal laws of the peer codes, float and double: the full JKR law
-// (jkr.hpp), with more added as they land.
+// (jkr.hpp), Luding's law (luding.hpp, both updates), and the adhesion compositions
+// (adhesive.hpp): Hooke + reversible or irreversible linear adhesion, Hertz + simplified-JKR
+// cohesion (lens or linear area), Hooke + a liquid bridge (Willett or Rabinovich, with and
+// without lubrication).
 //
 // Input bytes → one law (valid parameters over wide log-uniform ranges, or a set that check()
 // rejects and both constructors must reject identically) → a long sequence of kernel calls on ONE
@@ -7,9 +10,17 @@
 // their ulp neighbours, small walks across the detachment overlap), rates and masses. Every call
 // is checked against the contract every law shares (check_contract: force() and force_parts()
 // agree and leave the same history, elastic_force(δ, h before) is the elastic part, a law that is
-// not engaged returns zeros and resets its history to {}, no NaN from finite inputs) and against
-// the law's own closed forms in long double (check_law).
+// not engaged returns zeros and resets its history to {}, no NaN from finite inputs within 10⁶
+// of the law's length scale, nor from a dashpot whose factors are representable) and against
+// the law's own closed forms in long double (check_law): for a composition, that its force is
+// exactly the sum of its two parts evaluated alone, each on its own history.
+#include <cohesive/adhesion_parts.hpp>
+#include <cohesive/adhesive.hpp>
+#include <cohesive/dmt_hertz.hpp>
 #include <cohesive/jkr.hpp>
+#include <cohesive/jkr_hooke.hpp>
+#include <cohesive/liquid_bridge.hpp>
+#include <cohesive/luding.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -36,14 +47,65 @@ using robustness::same;
 template <class H>
 bool same_bytes(const H& a, const H& b) noexcept {
   static_assert(std::is_trivially_copyable<H>::value, "histories are trivially copyable");
-  return std::memcmp(&a, &b, sizeof(H)) == 0;
+  if constexpr (std::is_empty<H>::value) {
+    return true;  // its one byte is padding
+  } else {
+    return std::memcmp(&a, &b, sizeof(H)) == 0;
+  }
 }
 
 /// The contract of every normal law, for one call at (δ, δ̇, m) from history h (updated).
+/// Whether the dashpot's factors multiply without overflow in every order (then it must not be
+/// NaN): the full JKR law guards its product (always), the others form it plainly.
+template <class T>
+bool dashpot_representable(const cohesive::jkr<T>&, T, T, T) {
+  return true;
+}
+template <class T>
+bool dashpot_representable(const cohesive::luding<T>& l, T, T rate, T m) {
+  return robustness::partial_products({L(m), L(l.damping()), L(rate)}) < num<T>::comfortable();
+}
+template <class Rep, class Adh>
+bool dashpot_representable(const cohesive::with_adhesion<Rep, Adh>& l,
+                           typename Rep::scalar_type d, typename Rep::scalar_type rate,
+                           typename Rep::scalar_type m) {
+  using T = typename Rep::scalar_type;
+  ld extra = 1;
+  if constexpr (std::is_same<Adh, cohesive::liquid_bridge<T>>::value) {
+    const auto& p = l.adhesion_part().parameters();
+    if (p.viscosity > T(0))
+      extra = robustness::partial_products({6 * 3.2L * L(p.viscosity), L(p.effective_radius),
+                                            L(p.effective_radius), 1 / L(p.minimum_gap)});
+  }
+  return robustness::partial_products({L(m), L(l.repulsive().damping()), L(rate),
+                                       std::sqrt(std::fabs(L(d))), extra, L(rate)}) <
+         num<T>::comfortable();
+}
+
+/// Whether the elastic force at a finite δ must not be NaN: always for one law; for a sum of two
+/// parts, where neither part's force overflows (inf − inf is no claim).
+template <class Law>
+bool elastic_claim(const Law&, typename Law::scalar_type, const typename Law::history_type&) {
+  return true;
+}
+template <class T>
+bool elastic_claim(const cohesive::luding<T>& l, T d, const typename cohesive::luding<T>::history_type& h) {
+  const ld scale = L(l.unloading_stiffness()) * (std::fabs(L(d)) + L(l.plastic_limit()) +
+                                                 std::fabs(L(h.max_overlap))) +
+                   L(l.adhesive_stiffness()) * std::fabs(L(d));
+  return scale < num<T>::comfortable();  // (beyond, the lines themselves overflow)
+}
+template <class Rep, class Adh>
+bool elastic_claim(const cohesive::with_adhesion<Rep, Adh>& l, typename Rep::scalar_type d,
+                   const typename cohesive::with_adhesion<Rep, Adh>::history_type& h) {
+  return std::isfinite(l.repulsive().elastic_force(d, h.repulsive())) &&
+         std::isfinite(l.adhesion_part().elastic_force(d, h.adhesion()));
+}
+
 template <class Law>
 void check_contract(robustness::verdict& v, const Law& law, typename Law::scalar_type d,
                     typename Law::scalar_type rate, typename Law::scalar_type m,
-                    typename Law::history_type& h) {
+                    typename Law::history_type& h, ld scale) {
   using T = typename Law::scalar_type;
   using H = typename Law::history_type;
   const H before = h;
@@ -63,9 +125,10 @@ void check_contract(robustness::verdict& v, const Law& law, typename Law::scalar
     v.require(parts.total == T(0) && parts.elastic == T(0) && parts.damping == T(0),
               "not engaged: the force must be 0", L(parts.total), 0);
     v.require(same_bytes(h1, H{}), "not engaged: the history must reset to {}");
-  } else if (std::isfinite(d)) {
-    v.require(!std::isnan(parts.elastic), "elastic force NaN for a finite δ", L(parts.elastic));
-    if (std::isfinite(rate) && std::isfinite(m))
+  } else if (std::isfinite(d) && std::fabs(L(d)) <= 1e6L * scale) {
+    if (elastic_claim(law, d, before))
+      v.require(!std::isnan(parts.elastic), "elastic force NaN for a finite δ", L(parts.elastic));
+    if (std::isfinite(rate) && std::isfinite(m) && dashpot_representable(law, d, rate, m))
       v.require(!std::isnan(parts.damping), "damping NaN for finite δ, δ̇ and m",
                 L(parts.damping));
   }
@@ -160,6 +223,249 @@ void check_law(robustness::verdict& v, const cohesive::jkr<T>& law, T d, T rate,
                       "JKR: damping differs from η_n0 m_eff a δ̇");
 }
 
+// ---- Luding's law --------------------------------------------------------------------------------
+
+template <class T>
+std::optional<cohesive::luding<T>> make_law(byte_source& in, fuzz::tag<cohesive::luding<T>>) {
+  using Law = cohesive::luding<T>;
+  typename Law::params p{};
+  p.loading_stiffness = fuzz::positive<T>(in, -6, 12);
+  const ld ratio = in.below(8) == 0 ? L(fuzz::positive<T>(in, 0, 12)) : 1 + in.log_uniform(-9, 3);
+  p.unloading_stiffness = to<T>(L(p.loading_stiffness) * ratio);
+  p.adhesive_stiffness = to<T>(L(p.loading_stiffness) * (in.below(8) == 0 ? 0 : in.log_uniform(-4, 2)));
+  p.plastic_depth = fuzz::positive<T>(in, -6, 0);
+  p.effective_radius = fuzz::positive<T>(in, -9, 3);
+  p.damping = fuzz::nonnegative<T>(in, -6, 8);
+  p.update = in.flag() ? cohesive::luding_update::first_order : cohesive::luding_update::exact;
+  const cohesive::parameter_check c = Law::check(p);
+  return fuzz::construct<Law>(c, [&] { return Law(p); });
+}
+
+template <class T>
+std::string describe(const cohesive::luding<T>& l) {
+  const auto& p = l.parameters();
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "luding<%s>{k1 = %.17Lg, k2^ = %.17Lg, kc = %.17Lg, phi = %.17Lg, R* = %.17Lg, "
+                "γ = %.17Lg, update %d}: ",
+                sizeof(T) == 4 ? "float" : "double", L(p.loading_stiffness),
+                L(p.unloading_stiffness), L(p.adhesive_stiffness), L(p.plastic_depth),
+                L(p.effective_radius), L(p.damping), static_cast<int>(p.update));
+  return text;
+}
+
+template <class T>
+ld overlap_scale(const cohesive::luding<T>& l) {
+  return L(l.plastic_limit());
+}
+
+template <class T>
+ld special_overlap(const cohesive::luding<T>& l, unsigned which) {
+  switch (which % 4) {
+    case 0: return L(l.plastic_limit());
+    case 1: return L(l.pull_off_overlap());
+    case 2: return L(l.equilibrium_overlap());
+    default: return 0;
+  }
+}
+
+/// Luding's bounds (long double, against the kernel's own lines to rounding): the elastic force
+/// lies between the adhesive line −k_c δ and the loading envelope (k_1 δ up to δ*, k̂_2 δ − (k̂_2
+/// − k_1) δ* beyond), the new δ_max is neither NaN nor negative and stays ≥ the old one off the
+/// adhesive line, and a second evaluation at the same δ gives the same force.
+template <class T>
+void check_law(robustness::verdict& v, const cohesive::luding<T>& law, T d, T rate, T m,
+               const typename cohesive::luding<T>::history_type& before) {
+  using N = num<T>;
+  if (!(d > T(0)) || !std::isfinite(d)) return;
+  typename cohesive::luding<T>::history_type h = before;
+  const T el = law.force_parts(d, rate, m, h).elastic;
+  const ld k1 = L(law.loading_stiffness()), k2 = L(law.unloading_stiffness());
+  const ld kc = L(law.adhesive_stiffness()), ds = L(law.plastic_limit()), x = L(d);
+  const ld envelope = x <= ds ? k1 * x : k2 * x - (k2 - k1) * ds;
+  const ld scale = k2 * (x + ds + L(before.max_overlap)) + kc * x;
+  if (!(scale < N::comfortable()) || !std::isfinite(L(before.max_overlap))) return;
+  // (k̂_2 − k_1 or k_c near the subnormal range carry no relative precision: no claim there.)
+  if (!(k2 - k1 > N::tiny() / N::eps()) || (kc > 0 && !(kc > N::tiny() / N::eps()))) return;
+  const ld tol = 64 * N::eps() * scale + 64 * N::denorm() * (1 + k2 + kc);
+  v.require(L(el) <= envelope + tol, "luding: N_el above the loading envelope", L(el), envelope, tol);
+  v.require(L(el) >= -kc * x - tol, "luding: N_el below the adhesive line −k_c δ", L(el), -kc * x,
+            tol);
+  v.require(!std::isnan(h.max_overlap) && !(h.max_overlap < T(0)),
+            "luding: δ_max NaN or negative after a finite δ > 0", L(h.max_overlap));
+  typename cohesive::luding<T>::history_type again = h;
+  const T el2 = law.force_parts(d, T(0), T(0), again).elastic;
+  if (law.update_rule() == cohesive::luding_update::exact)
+    v.near(L(el2), L(el), tol, "luding (exact update): a second evaluation at δ moved the force");
+}
+
+// ---- adhesion compositions --------------------------------------------------------------------------
+
+template <class T>
+using hooke_reversible = cohesive::with_adhesion<cohesive::jkr_hooke<T>, cohesive::reversible_adhesion<T>>;
+template <class T>
+using hooke_irreversible =
+    cohesive::with_adhesion<cohesive::jkr_hooke<T>, cohesive::irreversible_adhesion<T>>;
+template <class T>
+using hertz_sjkr = cohesive::with_adhesion<cohesive::dmt_hertz<T>, cohesive::sjkr_cohesion<T>>;
+template <class T>
+using hooke_bridge = cohesive::with_adhesion<cohesive::jkr_hooke<T>, cohesive::liquid_bridge<T>>;
+
+template <class T>
+std::optional<cohesive::jkr_hooke<T>> spring(byte_source& in) {
+  using Law = cohesive::jkr_hooke<T>;
+  typename Law::params p{};
+  p.stiffness = fuzz::positive<T>(in, -6, 9);
+  p.adhesion = T(0);
+  p.damping = fuzz::damping_rate<T>(in, p.stiffness);
+  return fuzz::construct<Law>(Law::check(p), [&] { return Law(p); });
+}
+
+template <class Rep, class Adh>
+std::optional<cohesive::with_adhesion<Rep, Adh>> compose(const std::optional<Rep>& r,
+                                                         const std::optional<Adh>& a) {
+  if (!r || !a) return std::nullopt;
+  return cohesive::add_adhesion(*r, *a);
+}
+
+template <class T, class Part>
+std::optional<Part> pull_with_tail(byte_source& in) {
+  typename Part::params p{};
+  p.adhesion = fuzz::positive<T>(in, -6, 4);
+  p.stiffness = fuzz::positive<T>(in, -6, 9);
+  return fuzz::construct<Part>(Part::check(p), [&] { return Part(p); });
+}
+
+template <class T>
+std::optional<hooke_reversible<T>> make_law(byte_source& in, fuzz::tag<hooke_reversible<T>>) {
+  const auto r = spring<T>(in);
+  return compose(r, pull_with_tail<T, cohesive::reversible_adhesion<T>>(in));
+}
+template <class T>
+std::optional<hooke_irreversible<T>> make_law(byte_source& in, fuzz::tag<hooke_irreversible<T>>) {
+  const auto r = spring<T>(in);
+  return compose(r, pull_with_tail<T, cohesive::irreversible_adhesion<T>>(in));
+}
+template <class T>
+std::optional<hertz_sjkr<T>> make_law(byte_source& in, fuzz::tag<hertz_sjkr<T>>) {
+  using Hertz = cohesive::dmt_hertz<T>;
+  typename Hertz::params hp{};
+  hp.stiffness = fuzz::positive<T>(in, -6, 9);
+  hp.adhesion = T(0);
+  hp.damping = fuzz::damping_rate<T>(in, hp.stiffness);
+  const auto r = fuzz::construct<Hertz>(Hertz::check(hp), [&] { return Hertz(hp); });
+  using Part = cohesive::sjkr_cohesion<T>;
+  typename Part::params p{};
+  p.cohesion_energy_density = fuzz::positive<T>(in, -3, 9);
+  p.radius_i = fuzz::positive<T>(in, -7, 1);
+  p.radius_j = in.flag() ? p.radius_i : fuzz::positive<T>(in, -7, 1);
+  p.area = in.flag() ? cohesive::sjkr_area::lens : cohesive::sjkr_area::linear;
+  const auto a = fuzz::construct<Part>(Part::check(p), [&] { return Part(p); });
+  return compose(r, a);
+}
+template <class T>
+std::optional<hooke_bridge<T>> make_law(byte_source& in, fuzz::tag<hooke_bridge<T>>) {
+  const auto r = spring<T>(in);
+  using Part = cohesive::liquid_bridge<T>;
+  typename Part::params p{};
+  p.radius = fuzz::positive<T>(in, -7, 1);
+  p.volume = to<T>(L(p.radius) * L(p.radius) * L(p.radius) * in.log_uniform(-6, -1));
+  if (in.below(16) == 0) p.volume = fuzz::positive<T>(in, -20, 0);
+  p.surface_tension = fuzz::positive<T>(in, -4, 1);
+  p.contact_angle = to<T>(in.unit() * 1.5707963L);
+  p.model = in.flag() ? cohesive::capillary_model::willett : cohesive::capillary_model::rabinovich;
+  if (in.flag()) {
+    p.viscosity = fuzz::positive<T>(in, -5, 1);
+    p.effective_radius = to<T>(L(p.radius) / 2);
+    p.minimum_gap = to<T>(L(p.radius) * in.log_uniform(-6, -2));
+  }
+  const auto a = fuzz::construct<Part>(Part::check(p), [&] { return Part(p); });
+  return compose(r, a);
+}
+
+template <class T>
+std::string describe_part(const cohesive::reversible_adhesion<T>& a) {
+  return "reversible{f0 = " + std::to_string(L(a.parameters().adhesion)) + ", ka = " +
+         std::to_string(L(a.parameters().stiffness)) + "}";
+}
+template <class T>
+std::string describe_part(const cohesive::irreversible_adhesion<T>& a) {
+  return "irreversible{f0 = " + std::to_string(L(a.parameters().adhesion)) + ", ka = " +
+         std::to_string(L(a.parameters().stiffness)) + "}";
+}
+template <class T>
+std::string describe_part(const cohesive::sjkr_cohesion<T>& a) {
+  char text[200];
+  const auto& p = a.parameters();
+  std::snprintf(text, sizeof text, "sjkr{k_coh = %.17Lg, R_i = %.17Lg, R_j = %.17Lg, area %d}",
+                L(p.cohesion_energy_density), L(p.radius_i), L(p.radius_j),
+                static_cast<int>(p.area));
+  return text;
+}
+template <class T>
+std::string describe_part(const cohesive::liquid_bridge<T>& a) {
+  char text[300];
+  const auto& p = a.parameters();
+  std::snprintf(text, sizeof text,
+                "bridge{V = %.17Lg, γ_l = %.17Lg, θ = %.17Lg, R = %.17Lg, model %d, η = %.17Lg, "
+                "R* = %.17Lg, h_min = %.17Lg}",
+                L(p.volume), L(p.surface_tension), L(p.contact_angle), L(p.radius),
+                static_cast<int>(p.model), L(p.viscosity), L(p.effective_radius),
+                L(p.minimum_gap));
+  return text;
+}
+
+template <class Rep, class Adh>
+std::string describe(const cohesive::with_adhesion<Rep, Adh>& l) {
+  char text[200];
+  std::snprintf(text, sizeof text, "with_adhesion<%s>{k = %.17Lg, γ = %.17Lg, N_c = %.17Lg, range %.17Lg} + ",
+                sizeof(typename Rep::scalar_type) == 4 ? "float" : "double",
+                L(l.repulsive().stiffness()), L(l.repulsive().damping()), L(l.adhesion()),
+                L(cohesive::interaction_range(l)));
+  return text + describe_part(l.adhesion_part()) + ": ";
+}
+
+template <class Rep, class Adh>
+ld overlap_scale(const cohesive::with_adhesion<Rep, Adh>& l) {
+  const ld range = L(cohesive::interaction_range(l));
+  return range > 0 ? range : L(l.adhesion() > 0 ? l.adhesion() : 1) / L(l.repulsive().stiffness());
+}
+
+template <class Rep, class Adh>
+ld special_overlap(const cohesive::with_adhesion<Rep, Adh>& l, unsigned which) {
+  switch (which % 3) {
+    case 0: return 0;
+    case 1: return -L(cohesive::interaction_range(l));
+    default: return L(l.adhesion()) / L(l.repulsive().stiffness());
+  }
+}
+
+/// The composition is exactly the sum of its parts evaluated alone, each on its own history,
+/// which it must carry the same way.
+template <class Rep, class Adh>
+void check_law(robustness::verdict& v, const cohesive::with_adhesion<Rep, Adh>& law,
+               typename Rep::scalar_type d, typename Rep::scalar_type rate,
+               typename Rep::scalar_type m,
+               const typename cohesive::with_adhesion<Rep, Adh>::history_type& before) {
+  using T = typename Rep::scalar_type;
+  typename cohesive::with_adhesion<Rep, Adh>::history_type h = before;
+  const cohesive::normal_force_parts<T> sum = law.force_parts(d, rate, m, h);
+  typename Rep::history_type hr = before.repulsive();
+  typename Adh::history_type ha = before.adhesion();
+  const cohesive::normal_force_parts<T> r = law.repulsive().force_parts(d, rate, m, hr);
+  const cohesive::normal_force_parts<T> a = law.adhesion_part().force_parts(d, rate, m, ha);
+  v.require(same(sum.elastic, T(r.elastic + a.elastic)),
+            "with_adhesion: elastic force is not the sum of the parts'", L(sum.elastic),
+            L(r.elastic) + L(a.elastic));
+  v.require(same(sum.damping, T(r.damping + a.damping)),
+            "with_adhesion: damping is not the sum of the parts'", L(sum.damping),
+            L(r.damping) + L(a.damping));
+  v.require(same_bytes(h.repulsive(), hr) && same_bytes(h.adhesion(), ha),
+            "with_adhesion: a part's history differs from the part evaluated alone");
+  // An adhesion part never pushes.
+  v.require(!(a.elastic > T(0)), "with_adhesion: the adhesion part pushes", L(a.elastic));
+}
+
 template <class Law>
 void run(byte_source& in) {
   using T = typename Law::scalar_type;
@@ -201,8 +507,14 @@ void run(byte_source& in) {
     }
     const T m = in.below(16) == 0 ? fuzz::anything<T>(in, 1) : mass;
     const H before = h;
-    check_contract(v, law, d, rate, m, h);
+    check_contract(v, law, d, rate, m, h, scale);
     check_law(v, law, d, rate, m, before);
+    if (!v.ok()) {
+      char text[160];
+      std::snprintf(text, sizeof text, " (at δ = %.17Lg, δ̇ = %.17Lg, m = %.17Lg, step %u)", L(d),
+                    L(rate), L(m), i);
+      v.annotate(text);
+    }
     fuzz::require(v);
   }
 }
@@ -211,9 +523,19 @@ void run(byte_source& in) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   byte_source in(data, size);
-  switch (in.below(2)) {
+  switch (in.below(12)) {
     case 0: run<cohesive::jkr<float>>(in); break;
-    default: run<cohesive::jkr<double>>(in); break;
+    case 1: run<cohesive::jkr<double>>(in); break;
+    case 2: run<cohesive::luding<float>>(in); break;
+    case 3: run<cohesive::luding<double>>(in); break;
+    case 4: run<hooke_reversible<float>>(in); break;
+    case 5: run<hooke_reversible<double>>(in); break;
+    case 6: run<hooke_irreversible<float>>(in); break;
+    case 7: run<hooke_irreversible<double>>(in); break;
+    case 8: run<hertz_sjkr<float>>(in); break;
+    case 9: run<hertz_sjkr<double>>(in); break;
+    case 10: run<hooke_bridge<float>>(in); break;
+    default: run<hooke_bridge<double>>(in); break;
   }
   return 0;
 }

@@ -3,6 +3,8 @@
 // cohesive::collision).
 #pragma once
 
+#include "adhesion_parts.hpp"
+#include "adhesive.hpp"
 #include "batch.hpp"
 #include "coarse_graining.hpp"
 #include "config.hpp"
@@ -15,7 +17,11 @@
 #include "geometry.hpp"
 #include "jkr.hpp"
 #include "jkr_hooke.hpp"
+#include "liquid_bridge.hpp"
+#include "luding.hpp"
 #include "material.hpp"
+#include "mindlin.hpp"
+#include "mixing.hpp"
 #include "normal_law.hpp"
 #include "pair_law.hpp"
 #include "pairs.hpp"

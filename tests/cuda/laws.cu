@@ -4,10 +4,15 @@
 // the law has one) and elastic_force() are called from __global__ functions for float and
 // double; the laws are built on the host in this .cu file through every contract constructor
 // and travel to the device by value, as kernel arguments.
+#include <cohesive/adhesion_parts.hpp>
+#include <cohesive/adhesive.hpp>
 #include <cohesive/dmt_hertz.hpp>
 #include <cohesive/dmt_hooke_hysteretic.hpp>
 #include <cohesive/jkr.hpp>
 #include <cohesive/jkr_hooke.hpp>
+#include <cohesive/liquid_bridge.hpp>
+#include <cohesive/luding.hpp>
+#include <cohesive/pair_law.hpp>
 
 #include <type_traits>
 
@@ -82,6 +87,64 @@ __global__ void beyond_contact_kernel(Law law, contacts<Law> c) {
 template __global__ void beyond_contact_kernel(cohesive::jkr<float>, contacts<cohesive::jkr<float>>);
 template __global__ void beyond_contact_kernel(cohesive::jkr<double>,
                                                contacts<cohesive::jkr<double>>);
+
+/// The laws of the peer codes and the adhesion compositions: whether they act (and touch), the
+/// elastic force with the history, the force updating it.
+template <class Law>
+__global__ void peer_kernel(Law law, contacts<Law> c) {
+  const int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  if (i >= c.count) return;
+  typename Law::history_type h = c.history[i];
+  const auto d = c.overlap[i];
+  c.branch[i] = static_cast<int>(cohesive::engaged(law, d, h)) +
+                2 * static_cast<int>(cohesive::touching(law, d, h));
+  c.elastic_force[i] = law.elastic_force(d, h);
+  c.force[i] = law.force(d, c.overlap_rate[i], c.effective_mass[i], h);
+  c.history[i] = h;
+}
+
+/// A pair's law built on the device from validated material constants (pair_law.hpp).
+template <class Law>
+__global__ void pair_law_kernel(cohesive::pair_law<Law> per_pair, const typename Law::scalar_type* radius,
+                                contacts<Law> c) {
+  const int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  if (i >= c.count) return;
+  const Law law = per_pair(radius[i]);
+  typename Law::history_type h = c.history[i];
+  c.force[i] = law.force(c.overlap[i], c.overlap_rate[i], c.effective_mass[i], h);
+  c.history[i] = h;
+}
+
+template <class S>
+using hooke_reversible = cohesive::with_adhesion<cohesive::jkr_hooke<S>, cohesive::reversible_adhesion<S>>;
+template <class S>
+using hooke_irreversible =
+    cohesive::with_adhesion<cohesive::jkr_hooke<S>, cohesive::irreversible_adhesion<S>>;
+template <class S>
+using hertz_sjkr = cohesive::with_adhesion<cohesive::dmt_hertz<S>, cohesive::sjkr_cohesion<S>>;
+template <class S>
+using hooke_bridge = cohesive::with_adhesion<cohesive::jkr_hooke<S>, cohesive::liquid_bridge<S>>;
+
+#define COHESIVE_CUDA_PEER(L)                                                                  \
+  static_assert(device_copyable<L<float>>, #L);                                               \
+  static_assert(device_copyable<L<double>>, #L);                                              \
+  template __global__ void peer_kernel(L<float>, contacts<L<float>>);                          \
+  template __global__ void peer_kernel(L<double>, contacts<L<double>>);
+COHESIVE_CUDA_PEER(cohesive::luding)
+COHESIVE_CUDA_PEER(cohesive::jkr)
+COHESIVE_CUDA_PEER(hooke_reversible)
+COHESIVE_CUDA_PEER(hooke_irreversible)
+COHESIVE_CUDA_PEER(hertz_sjkr)
+COHESIVE_CUDA_PEER(hooke_bridge)
+#undef COHESIVE_CUDA_PEER
+template __global__ void pair_law_kernel(cohesive::pair_law<cohesive::jkr<float>>, const float*,
+                                         contacts<cohesive::jkr<float>>);
+template __global__ void pair_law_kernel(cohesive::pair_law<cohesive::jkr<double>>, const double*,
+                                         contacts<cohesive::jkr<double>>);
+template __global__ void pair_law_kernel(cohesive::pair_law<cohesive::luding<float>>, const float*,
+                                         contacts<cohesive::luding<float>>);
+template __global__ void pair_law_kernel(cohesive::pair_law<cohesive::luding<double>>,
+                                         const double*, contacts<cohesive::luding<double>>);
 
 template __global__ void stateless_kernel(cohesive::jkr_hooke<float>,
                                           contacts<cohesive::jkr_hooke<float>>);
