@@ -4,6 +4,7 @@
 // Input bytes → a normal law (float or double, any of the three), a composition
 //   A: cundall_strack + rolling_sds (+ twisting_sds in 3D)
 //   B: viscous_coulomb (+ twisting_marshall in 3D)
+//   M: mindlin (Hertz–Mindlin, k_t = 8G*sqrt(R* δ), either unloading rule) + rolling_sds
 // with valid part parameters, two spheres (radii, masses, a wall's infinite mass sometimes), and
 // a sequence of steps: new overlaps (also ≤ 0: separation resets), small and large rotations of
 // the normal (the spring is rotated into the new tangent plane), new velocities and spins,
@@ -17,6 +18,7 @@
 #include <cohesive/dmt_hooke_hysteretic.hpp>
 #include <cohesive/geometry.hpp>
 #include <cohesive/jkr_hooke.hpp>
+#include <cohesive/mindlin.hpp>
 #include <cohesive/rolling.hpp>
 #include <cohesive/tangential.hpp>
 #include <cohesive/twisting.hpp>
@@ -256,13 +258,18 @@ cohesive::contact_geometry<T, Dim> geometry(robustness::verdict& v, const motion
   return g;
 }
 
-template <class Normal, bool A>
+template <class T>
+struct type_tag {
+  using type = T;
+};
+
+template <class Normal, int A>
 void run_contact(byte_source& in, bool wild);
 
 /// Parts built from extreme ("wild") parameters may be invalid (a product of two valid values
 /// overflowing, for instance) and are then rejected with invalid_parameter, which is fine; in
 /// moderate inputs nothing may throw.
-template <class Normal, bool A>
+template <class Normal, int A>
 void run(byte_source& in) {
   const bool wild = in.below(8) == 0;
   try {
@@ -284,6 +291,10 @@ void run_steps(byte_source& in, robustness::verdict& v, motion<T>& m, const scal
                bool twist_in_plane) {
   typename C3::history_type h3{};
   typename C2::history_type h2{};
+  // The twins are compared while their histories can be equal: after a step whose output was not
+  // finite in either (a wild input beyond T's range), they may hold different non-finite
+  // springs, and no claim is made for the rest of the run.
+  bool twins = true;
   for (unsigned i = 0; i < steps && !in.empty(); ++i) {
     const ld dt_l = in.below(16) == 0 ? 0 : dt_scale * in.log_uniform(-1, 0);
     const T dt = to<T>(dt_l);
@@ -301,7 +312,8 @@ void run_steps(byte_source& in, robustness::verdict& v, motion<T>& m, const scal
                            std::isfinite(res2.torque_j) && robustness::finite_vector(res3.force) &&
                            robustness::finite_vector(res3.torque_i) &&
                            robustness::finite_vector(res3.torque_j);
-      v.require(!finite2 || (robustness::same(res2.force[0], res3.force[0]) &&
+      if (!finite2) twins = false;
+      v.require(!finite2 || !twins || (robustness::same(res2.force[0], res3.force[0]) &&
                     robustness::same(res2.force[1], res3.force[1]) && res3.force[2] == T(0) &&
                     robustness::same(res2.torque_i, res3.torque_i[2]) &&
                     robustness::same(res2.torque_j, res3.torque_j[2]) &&
@@ -324,7 +336,7 @@ void run_steps(byte_source& in, robustness::verdict& v, motion<T>& m, const scal
   }
 }
 
-template <class Normal, bool A>
+template <class Normal, int A>
 void run_contact(byte_source& in, bool wild) {
   using T = typename Normal::scalar_type;
   const bool planar = in.below(3) == 0;
@@ -357,11 +369,33 @@ void run_contact(byte_source& in, bool wild) {
 
   robustness::verdict v;
   v.set_context(robustness::describe(law) + (planar ? "planar " : "") + (wild ? "wild " : "") +
-                (A ? "A: " : "B: "));
+                (A == 0 ? "A: " : A == 1 ? "B: " : "M: "));
   const ld dt_scale = s.time * in.log_uniform(-4, 0);
   const unsigned steps = 1 + in.below(64);
 
-  if constexpr (A) {
+  if constexpr (A == 2) {
+    // Hertz–Mindlin with G* such that k_t at the overlap scale is near the A composition's k_t.
+    const auto tc = make_cundall<T, 3>(in, wild, s);
+    const ld a_scale = std::sqrt(L(s.radius) * s.overlap);
+    typename cohesive::mindlin<T, 3>::params mp{};
+    mp.shear_modulus = to<T>(std::fmax(L(tc.parameters().stiffness), 1e-30L) / (8 * a_scale));
+    mp.damping = tc.parameters().damping;
+    mp.friction = tc.parameters().friction;
+    mp.damping_per_radius = in.below(4) == 0 ? to<T>(L(mp.damping) / a_scale) : T(0);
+    mp.unloading = in.flag() ? cohesive::mindlin_unloading::rescale : cohesive::mindlin_unloading::keep;
+    mp.limit = tc.parameters().limit;
+    const cohesive::mindlin<T, 3> t3(mp);
+    const cohesive::mindlin<T, 2> t2(typename cohesive::mindlin<T, 2>::params{
+        mp.shear_modulus, mp.damping, mp.friction, mp.damping_per_radius, mp.unloading, mp.limit});
+    const auto r3 = make_rolling<T, 3>(in, wild, s);
+    const auto& rp = r3.parameters();
+    const cohesive::rolling_sds<T, 2> r2(rp.stiffness, rp.damping, rp.friction, rp.limit);
+    using C3 = cohesive::contact<Normal, cohesive::mindlin<T, 3>, cohesive::rolling_sds<T, 3>>;
+    using C2 = cohesive::contact<Normal, cohesive::mindlin<T, 2>, cohesive::rolling_sds<T, 2>>;
+    const C3 c3(law, t3, r3);
+    const C2 c2(law, t2, r2);
+    run_steps(in, v, m, s, planar, wild, dt_scale, steps, c3, c2, /*twist_in_plane=*/false);
+  } else if constexpr (A == 0) {
     const auto t3 = make_cundall<T, 3>(in, wild, s);
     const auto r3 = make_rolling<T, 3>(in, wild, s);
     const auto w3 = make_twisting<T>(in, wild, s);
@@ -394,20 +428,22 @@ void run_contact(byte_source& in, bool wild) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   byte_source in(data, size);
-  const bool a = in.flag();
+  const unsigned a = in.below(3);  // A, B or M
+  const auto go = [&](auto normal_tag) {
+    using Normal = typename decltype(normal_tag)::type;
+    switch (a) {
+      case 0: run<Normal, 0>(in); break;
+      case 1: run<Normal, 1>(in); break;
+      default: run<Normal, 2>(in); break;
+    }
+  };
   switch (in.below(6)) {
-    case 0: a ? run<cohesive::jkr_hooke<float>, true>(in) : run<cohesive::jkr_hooke<float>, false>(in); break;
-    case 1: a ? run<cohesive::jkr_hooke<double>, true>(in) : run<cohesive::jkr_hooke<double>, false>(in); break;
-    case 2: a ? run<cohesive::dmt_hertz<float>, true>(in) : run<cohesive::dmt_hertz<float>, false>(in); break;
-    case 3: a ? run<cohesive::dmt_hertz<double>, true>(in) : run<cohesive::dmt_hertz<double>, false>(in); break;
-    case 4:
-      a ? run<cohesive::dmt_hooke_hysteretic<float>, true>(in)
-        : run<cohesive::dmt_hooke_hysteretic<float>, false>(in);
-      break;
-    default:
-      a ? run<cohesive::dmt_hooke_hysteretic<double>, true>(in)
-        : run<cohesive::dmt_hooke_hysteretic<double>, false>(in);
-      break;
+    case 0: go(type_tag<cohesive::jkr_hooke<float>>{}); break;
+    case 1: go(type_tag<cohesive::jkr_hooke<double>>{}); break;
+    case 2: go(type_tag<cohesive::dmt_hertz<float>>{}); break;
+    case 3: go(type_tag<cohesive::dmt_hertz<double>>{}); break;
+    case 4: go(type_tag<cohesive::dmt_hooke_hysteretic<float>>{}); break;
+    default: go(type_tag<cohesive::dmt_hooke_hysteretic<double>>{}); break;
   }
   return 0;
 }

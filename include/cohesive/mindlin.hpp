@@ -170,10 +170,13 @@ class mindlin {
   }
   /// c_t = m_eff (γ_t + η_t a), the dashpot coefficient [force time/length].
   COHESIVE_HD Scalar dashpot(Scalar contact_radius_a, Scalar effective_mass) const noexcept {
-    const Scalar rate = p_.damping_per_radius == Scalar(0)
-                            ? p_.damping
-                            : p_.damping + p_.damping_per_radius * contact_radius_a;
-    return effective_mass * rate;
+    if (p_.damping_per_radius == Scalar(0)) return effective_mass * p_.damping;
+    // m_eff (γ_t + η_t a); where γ_t + η_t a overflows, m_eff γ_t + (m_eff η_t) a, which stays
+    // finite where c_t is (x − x == 0 tests finiteness in device code too).
+    const Scalar rate = p_.damping + p_.damping_per_radius * contact_radius_a;
+    if (rate - rate == Scalar(0)) return effective_mass * rate;
+    return effective_mass * p_.damping +
+           (effective_mass * p_.damping_per_radius) * contact_radius_a;
   }
 
   /// Elastic energy held by the spring, ½ k_t |ξ|² with k_t at the radius that stored ξ
@@ -216,8 +219,9 @@ class mindlin {
   }
 
  private:
+  // 8 (G* a): G* a first, so that a huge G* with a small a stays finite where k_t is.
   COHESIVE_HD Scalar stiffness_of_radius(Scalar a) const noexcept {
-    return Scalar(8) * p_.shear_modulus * a;
+    return Scalar(8) * (p_.shear_modulus * a);
   }
 
   params p_;

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cohesive/contact.hpp>
+#include <cohesive/mindlin.hpp>
 #include <cohesive/coulomb.hpp>
 #include <cohesive/geometry.hpp>
 #include <cohesive/rolling.hpp>
@@ -184,8 +185,10 @@ void check_slider_impl(verdict& v, const char* part, const lvec<Dim>& xi_b, cons
   const ld e = contact_ulps * N::eps();
   // Subnormal quanta: any coefficient (k, c, or k_t a² etc. formed by the part) may carry an
   // absolute error of a few denorm_min, which the displacements and velocities then multiply.
+  // (a non-finite spring left behind is judged below, not allowed to poison the tolerances)
+  const ld xi_a_size = all_finite<Dim>(xi_a) ? norm<Dim>(xi_a) : 0;
   const ld slack = 64 * N::denorm() * (1 + k + c + std::fabs(dt)) *
-                   (1 + norm<Dim>(xi_b) + norm<Dim>(xi_a) + u_scale * (1 + std::fabs(dt)));
+                   (1 + norm<Dim>(xi_b) + xi_a_size + u_scale * (1 + std::fabs(dt)));
   const ld f_len = norm<Dim>(f);
   ld rot_unc = 0;
   const lvec<Dim> xi_r = rotate_into_plane<T, Dim>(xi_b, n, rot_unc);
@@ -295,8 +298,10 @@ void check_twist_impl(verdict& v, const char* part, ld phi_b, ld omega, ld omega
                       bool power_known) {
   using N = num<T>;
   const ld e = contact_ulps * N::eps();
+  // (a non-finite angle left behind is judged below, not allowed to poison the tolerances)
+  const ld phi_a_size = std::isfinite(phi_a) ? std::fabs(phi_a) : 0;
   const ld slack = 64 * N::denorm() * (1 + k + c + std::fabs(dt)) *
-                   (1 + std::fabs(phi_b) + std::fabs(phi_a) + omega_scale * (1 + std::fabs(dt)));
+                   (1 + std::fabs(phi_b) + phi_a_size + omega_scale * (1 + std::fabs(dt)));
   const ld phi_t = phi_b + omega * dt;
   const ld trial = -k * phi_t - c * omega;
   const ld trial_tol = e * (k * (std::fabs(phi_b) + omega_scale * std::fabs(dt)) + c * omega_scale) + slack;
@@ -309,6 +314,8 @@ void check_twist_impl(verdict& v, const char* part, ld phi_b, ld omega, ld omega
             (std::string(part) + ": twisting Coulomb bound exceeded").c_str(), m, limit, limit_tol);
   const ld terms = k * (std::fabs(phi_b) + omega_scale * std::fabs(dt)) + c * omega_scale;
   if (!(terms < N::comfortable()) || !(limit < N::comfortable())) return;
+  // The trial angle φ_b + ω dt itself must be representable in T (as the slider's stretch).
+  if (!(std::fabs(phi_t) + omega_scale * std::fabs(dt) < N::comfortable())) return;
   if (std::fabs(trial) - trial_tol > limit + limit_tol) {
     v.require(std::fabs(std::fabs(m) - limit) <= limit_tol &&
                   (limit <= limit_tol || (m > 0) == (trial > 0)),
@@ -387,6 +394,33 @@ void check_tangential(verdict& v, const cohesive::viscous_coulomb<T, Dim>& part,
                        to_l<Dim>(g.tangential_velocity), 0, L(dt), 0,
                        L(g.effective_mass) * L(p.damping), f_max, mu * critical_scale(el, nc), f,
                        zero, power, power_known);
+}
+
+/// Hertz–Mindlin (mindlin.hpp, Hertz radius a = sqrt(R* δ)): the slider mirror with this step's
+/// k_t = 8G*a and c_t = m_eff (γ_t + η_t a), the spring first rescaled by a/a_prev on unloading
+/// in the `rescale` mode; the stored radius is this step's a. Its power is not ≥ 0 step by step
+/// (k_t grows with a stretched spring), so only the slider's force and spring are mirrored.
+template <class T, int Dim>
+void check_tangential(verdict& v, const cohesive::mindlin<T, Dim>& part,
+                      const cohesive::contact_geometry<T, Dim>& g, T dt, ld el, ld nc,
+                      const typename cohesive::mindlin<T, Dim>::history_type& hb,
+                      const typename cohesive::mindlin<T, Dim>::history_type& ha,
+                      const lvec<Dim>& f, ld, bool) {
+  using N = num<T>;
+  const auto& p = part.parameters();
+  const ld mu = L(p.friction);
+  const ld f_max = mu * critical_force(p.limit, el, nc);
+  const ld a = g.overlap > T(0) ? std::sqrt(L(g.effective_radius) * L(g.overlap)) : 0;
+  v.near(L(ha.radius), a, 4 * N::eps() * a + 4 * N::denorm(),
+         "mindlin: the stored contact radius is not sqrt(R* δ)");
+  lvec<Dim> xi_b = history_vector<T, Dim>(hb.spring);
+  if (p.unloading == cohesive::mindlin_unloading::rescale && L(ha.radius) < L(hb.radius))
+    for (std::size_t i = 0; i < Dim; ++i) xi_b[i] *= L(ha.radius) / L(hb.radius);
+  const ld k = 8 * L(p.shear_modulus) * L(ha.radius);
+  const ld c = L(g.effective_mass) * (L(p.damping) + L(p.damping_per_radius) * L(ha.radius));
+  check_slider<T, Dim>(v, "mindlin", xi_b, to_l<Dim>(g.normal), to_l<Dim>(g.tangential_velocity),
+                       0, L(dt), k, c, f_max, mu * critical_scale(el, nc), f,
+                       history_vector<T, Dim>(ha.spring), 0, false);
 }
 
 template <class T, int Dim>

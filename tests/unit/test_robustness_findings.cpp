@@ -3,12 +3,16 @@
 // fix. The same invariants run in the fuzzers (tests/support/robustness_*.hpp; a limit still
 // open is gated by a named predicate there, and -DROBUSTNESS_STRICT removes every gate).
 #include <catch2/catch.hpp>
+#include <cohesive/adhesion_parts.hpp>
 #include <cohesive/batch.hpp>
 #include <cohesive/contact.hpp>
 #include <cohesive/dmt_hertz.hpp>
 #include <cohesive/dmt_hooke_hysteretic.hpp>
 #include <cohesive/geometry.hpp>
+#include <cohesive/jkr.hpp>
 #include <cohesive/jkr_hooke.hpp>
+#include <cohesive/luding.hpp>
+#include <cohesive/mindlin.hpp>
 #include <cohesive/rolling.hpp>
 #include <cohesive/tangential.hpp>
 #include <cohesive/twisting.hpp>
@@ -345,4 +349,71 @@ TEST_CASE("hysteretic: a saturated history δ0 = +inf (N_c/k'_n beyond the range
   robustness::check_step(v, law, d, 0.f, 1.f, h);
   INFO(v.message());
   CHECK(v.ok());
+}
+
+// ---- the peer codes' laws (fuzz_peer_laws, fuzz_contact's Mindlin composition) -------------------
+
+TEST_CASE("P1: jkr's N_el = F_c y³(y³ − 2) stays finite where it is representable", "[robustness]") {
+  // Tiny F_c (γ subnormal), huge y: y⁶ alone overflows, F_c y⁶ ≈ 3e-8 does not.
+  const cohesive::jkr<double> law({2.2250738585072014e-308, 649.38163157621136, 4.9406564584124654e-324});
+  const ld y = 1e52L;
+  const double d = static_cast<double>(L(law.critical_overlap()) * (3 * y * y * y * y - 4 * y));
+  const double el = law.elastic_force(d, {1});
+  const ld yk = std::sqrt(L(law.contact_radius(d)) / L(law.critical_contact_radius()));
+  const ld expect = L(law.pull_off_force()) * yk * yk * yk * (yk * yk * yk - 2);
+  REQUIRE(std::isfinite(el));
+  CHECK(std::fabs(L(el) / expect - 1) < 1e-12L);
+  // Huge F_c at the equilibrium y³ = 2: F_c y³ alone overflows, the product is 0.
+  const cohesive::jkr<double> big({1e6, 1.7e308, 0.1});
+  CHECK_FALSE(std::isnan(big.elastic_force(big.equilibrium_overlap(), {1})));
+}
+
+TEST_CASE("P2: jkr's dashpot is 0, not NaN, at zero rate with a huge mass", "[robustness]") {
+  const cohesive::jkr<double> law({1e9, 1e-3, 0.1, 1e12});
+  cohesive::jkr<double>::history_type h{};
+  const auto parts = law.force_parts(law.critical_overlap(), 0.0,
+                                     std::numeric_limits<double>::max(), h);
+  CHECK(parts.damping == 0.0);
+  CHECK(parts.total == parts.elastic);
+}
+
+TEST_CASE("P4: the sjkr lens area next to a wall-sized partner", "[robustness]") {
+  // 2R_j overflowed (inf/inf); the area is ≈ 2πR*δ with R* ≈ R_i.
+  const double ri = 1e-3, rj = std::numeric_limits<double>::max(), d = 1e-4;
+  const cohesive::sjkr_cohesion<double> part({1.0, ri, rj, cohesive::sjkr_area::lens});
+  const double a = part.area(d);
+  // a² = δ(2S − δ)(2R_i − δ)(2R_j − δ)/(4r²) → δ(2R_i − δ) as R_j → ∞: A = πδ(2R_i − δ)
+  const ld pi = 3.14159265358979323846264338327950288L;
+  const ld lens = pi * L(d) * (2 * L(ri) - L(d));
+  REQUIRE(std::isfinite(a));
+  CHECK(std::fabs(L(a) / lens - 1) < 1e-12L);
+}
+
+TEST_CASE("P5, P6: Luding parameters whose derived slope leaves the range are rejected",
+          "[robustness]") {
+  using P = cohesive::luding<float>::params;
+  // k̂_2 − k_1, formed as ((k̂_2 − k_1)/δ*) δ*, rounds above FLT_MAX: k_2 − k_1 was inf at δ*.
+  CHECK_THROWS_WITH(cohesive::luding<float>(P{724084326400.f, 3.4028234663852886e+38f,
+                                              68589830799360.f, 0.9554864764213562f,
+                                              4.9444413185119629f}),
+                    Catch::Contains("unloading_stiffness"));
+  // The slope (k̂_2 − k_1)/δ* subnormal (φ_f = FLT_MAX): k_2 lost its digits.
+  CHECK_THROWS_WITH(cohesive::luding<float>(P{1.3335214134713169e-05f, 1.8789836758514866e-05f,
+                                              1.2669437637669034e-05f, 3.4028234663852886e+38f,
+                                              0.00022039419854991138f}),
+                    Catch::Contains("plastic_depth"));
+}
+
+TEST_CASE("P7, P8: Mindlin's k_t and dashpot finite where they are representable", "[robustness]") {
+  cohesive::mindlin<double, 3>::params p{};
+  p.shear_modulus = 1e308;  // 8 G* overflowed before a multiplied it
+  p.damping = 1.0;
+  p.damping_per_radius = 1e300;  // γ_t + η_t a overflowed before m_eff multiplied it
+  const cohesive::mindlin<double, 3> part(p);
+  const double k = part.stiffness(1e-10, 1e-10);  // a = 1e-10
+  REQUIRE(std::isfinite(k));
+  CHECK(std::fabs(L(k) / (8 * 1e308L * 1e-10L) - 1) < 1e-15L);
+  const double c = part.dashpot(1e10, 1e-10);  // m_eff (γ_t + η_t a) = 1e-10 (1 + 1e310)
+  REQUIRE(std::isfinite(c));
+  CHECK(std::fabs(L(c) / (1e-10L * (1 + 1e300L * 1e10L)) - 1) < 1e-14L);
 }
