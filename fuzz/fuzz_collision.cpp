@@ -1,8 +1,10 @@
 // fuzz/fuzz_collision.cpp: the collision solver (collision.hpp): collide and critical_velocity.
 //
-// Input bytes → one law (Hookean-JKR, Hertzian-DMT, hysteretic; double) with parameters in the
-// documented ranges (k_n 1e-6 … 1e9, N_c 0 or 1e-6 … 1e4, Q 0.05 … 1e4, k'_n/k_n 1 + 1e-9 … 1e3,
-// particle mass 1e-6 … 1e6, impact speed 1e-4 … 1e4 natural velocities), and options (every
+// Input bytes → one law (Hookean-JKR, Hertzian-DMT, hysteretic; or one of the peer codes' laws:
+// full JKR with either detachment rule, Luding with either update, Hooke + reversible adhesion,
+// Hooke + a Willett liquid bridge; double) with parameters in the documented ranges (k_n 1e-6 …
+// 1e9, N_c 0 or 1e-6 … 1e4, Q 0.05 … 1e4, k'_n/k_n 1 + 1e-9 … 1e3, particle mass 1e-6 … 1e6,
+// impact speed 1e-4 … 1e4 natural velocities; the peer laws' from the same decades), and options (every
 // stepper, tolerances 1e-12 … 1e-3, SMALL max_steps and max_time so that no input can run long);
 // one input in sixteen asks for critical_velocity over a narrow scan instead.
 // The call must return or throw cohesive::invalid_parameter or cohesive::collision_error, and
@@ -11,7 +13,12 @@
 // contact time; 0 ≤ e ≤ 1; max_overlap below the undamped bound; at most max_steps steps), and for
 // N_c = 0 Hookean laws the restitution must match exp(−π/sqrt(8Q² − 1)). A critical velocity
 // must be ≥ 0 or +inf, consistent with its regime, with thresholds sorted inside the scan.
+#include <cohesive/adhesion_parts.hpp>
+#include <cohesive/adhesive.hpp>
 #include <cohesive/collision.hpp>
+#include <cohesive/jkr.hpp>
+#include <cohesive/liquid_bridge.hpp>
+#include <cohesive/luding.hpp>
 
 #include <gsl/gsl_errno.h>
 
@@ -27,6 +34,39 @@
 #include "fuzz_support.hpp"
 #include "robustness_checks.hpp"
 #include "robustness_collision.hpp"
+
+namespace robustness {
+
+// Failure-message prefixes of the peer codes' laws (the paper's laws have theirs in
+// robustness_checks.hpp).
+inline std::string describe(const cohesive::jkr<double>& l) {
+  const auto& p = l.parameters();
+  char text[200];
+  std::snprintf(text, sizeof text, "jkr{E* = %.17g, R* = %.17g, γ = %.17g, η = %.17g, rule %d}: ",
+                p.effective_modulus, p.effective_radius, p.surface_energy, p.damping,
+                static_cast<int>(p.detachment));
+  return text;
+}
+inline std::string describe(const cohesive::luding<double>& l) {
+  const auto& p = l.parameters();
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "luding{k1 = %.17g, k2 = %.17g, kc = %.17g, phi = %.17g, R* = %.17g, γ = %.17g, "
+                "update %d}: ",
+                p.loading_stiffness, p.unloading_stiffness, p.adhesive_stiffness, p.plastic_depth,
+                p.effective_radius, p.damping, static_cast<int>(p.update));
+  return text;
+}
+template <class Rep, class Adh>
+std::string describe(const cohesive::with_adhesion<Rep, Adh>& l) {
+  char text[200];
+  std::snprintf(text, sizeof text, "with_adhesion{k = %.17g, γ = %.17g, N_c = %.17g, range %.17g}: ",
+                l.repulsive().stiffness(), l.repulsive().damping(), l.adhesion(),
+                cohesive::interaction_range(l));
+  return text;
+}
+
+}  // namespace robustness
 
 namespace {
 
@@ -74,7 +114,8 @@ void run(byte_source& in, const std::optional<Law>& made) {
       const cohesive::collision_outcome r = cohesive::collide(law, m, impact, o);
       robustness::check_outcome(v, law, m, impact, o, r);
       // Without adhesion the Hookean laws are a linear spring–dashpot on m_eff = m/2.
-      if constexpr (!std::is_same<Law, cohesive::dmt_hertz<double>>::value) {
+      if constexpr (std::is_same<Law, cohesive::jkr_hooke<double>>::value ||
+                    std::is_same<Law, cohesive::dmt_hooke_hysteretic<double>>::value) {
         if (nc == 0 && o.tolerance <= 1e-9 && r.end != cohesive::collision_end::time_limit) {
           const double e = law.restitution_without_adhesion(m);
           v.near(r.restitution, e, 1e-5 * (1 + e) + 1e3 * o.tolerance,
@@ -113,7 +154,52 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double nc = in.below(6) == 0 ? 0.0 : in_decades(in, -6, 4);
   const double q = quality_factor(in);
   try {
-    switch (in.below(3)) {
+    switch (in.below(7)) {
+      case 3: {  // full JKR: E* from k_n, R* and γ over decades, η_n0 from Q at the rest overlap
+        cohesive::jkr<double>::params p{};
+        p.effective_modulus = in_decades(in, 3, 12);
+        p.effective_radius = in_decades(in, -7, 0);
+        p.surface_energy = in_decades(in, -4, 1);
+        p.detachment = in.flag() ? cohesive::jkr_detachment::displacement_limit
+                                 : cohesive::jkr_detachment::force_minimum;
+        const cohesive::jkr<double> undamped(p);
+        const double d_eq = undamped.equilibrium_overlap();
+        const double a_eq = undamped.contact_radius(d_eq);
+        p.damping = std::sqrt(undamped.stiffness_at(d_eq) / 0.5) / (q * a_eq);  // m_eff = 1/2
+        run(in, std::optional<cohesive::jkr<double>>(cohesive::jkr<double>(p)));
+        break;
+      }
+      case 4: {  // Luding
+        cohesive::luding<double>::params p{};
+        p.loading_stiffness = k;
+        p.unloading_stiffness = k * (1 + in_decades(in, -3, 2));
+        p.adhesive_stiffness = k * in_decades(in, -3, 1);
+        p.plastic_depth = in_decades(in, -4, -1);
+        p.effective_radius = in_decades(in, -6, 0);
+        p.damping = std::sqrt(k) / q;
+        p.update = in.flag() ? cohesive::luding_update::first_order : cohesive::luding_update::exact;
+        run(in, std::optional<cohesive::luding<double>>(cohesive::luding<double>(p)));
+        break;
+      }
+      case 5: {  // Hooke + reversible adhesion
+        const cohesive::jkr_hooke<double> spring(k, 0, std::sqrt(k) / q);
+        const double f0 = nc > 0 ? nc : 1e-3;
+        run(in, std::optional<cohesive::with_adhesion<cohesive::jkr_hooke<double>,
+                                                      cohesive::reversible_adhesion<double>>>(
+                    cohesive::add_adhesion(spring, cohesive::reversible_adhesion<double>(
+                                                       f0, k * in_decades(in, -3, 1)))));
+        break;
+      }
+      case 6: {  // Hooke + Willett liquid bridge, R = 2R* of two equal spheres
+        const cohesive::jkr_hooke<double> spring(k, 0, std::sqrt(k) / q);
+        const double r = in_decades(in, -6, 0);
+        const auto bridge = cohesive::liquid_bridge<double>::from_radii(
+            r, r, r * r * r * in_decades(in, -5, -1), in_decades(in, -3, 0), 0.2);
+        run(in, std::optional<cohesive::with_adhesion<cohesive::jkr_hooke<double>,
+                                                      cohesive::liquid_bridge<double>>>(
+                    cohesive::add_adhesion(spring, bridge)));
+        break;
+      }
       case 0:
         run(in, std::optional<cohesive::jkr_hooke<double>>(
                     cohesive::jkr_hooke<double>::from_quality_factor(k, nc, q, 1.0)));

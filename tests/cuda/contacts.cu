@@ -4,10 +4,16 @@
 #include <cohesive/contact.hpp>
 #include <cohesive/dmt_hertz.hpp>
 #include <cohesive/dmt_hooke_hysteretic.hpp>
+#include <cohesive/jkr.hpp>
 #include <cohesive/jkr_hooke.hpp>
+#include <cohesive/liquid_bridge.hpp>
+#include <cohesive/adhesive.hpp>
+#include <cohesive/mindlin.hpp>
 #include <cohesive/rolling.hpp>
 #include <cohesive/tangential.hpp>
 #include <cohesive/twisting.hpp>
+
+#include <type_traits>
 
 using namespace cohesive;
 
@@ -59,6 +65,20 @@ void all() {
   using Marshall = contact<dmt_hooke_hysteretic<S>, T3, none, twisting_marshall<S>>;
   const T3 t(S(1e4), S(1), S(0.5));
   instantiate<Marshall, 3, S>(Marshall(hys, t, none{}, twisting_marshall<S>(t)));
+  // Hertz–Mindlin: the Hertz radius, and the full JKR law's own radius (in tension too).
+  using M3 = mindlin<S, 3>;
+  typename M3::params mp{S(1e6)};
+  instantiate<contact<dmt_hertz<S>, M3>, 3, S>(contact<dmt_hertz<S>, M3>(dmt, M3(mp)));
+  const cohesive::jkr<S> full(typename cohesive::jkr<S>::params{S(1e6), S(1e-3), S(0.05)});
+  const auto mj = mindlin_for<2>(full, typename mindlin<S, 2>::params{S(1e6)});
+  using JM = contact<cohesive::jkr<S>, std::decay_t<decltype(mj)>>;
+  instantiate<JM, 2, S>(JM(full, mj));
+  // A liquid bridge across a gap: friction only where the grains touch.
+  using Bridge = with_adhesion<jkr_hooke<S>, liquid_bridge<S>>;
+  const Bridge b = add_adhesion(jkr_hooke<S>(S(1e5), S(0), S(1)),
+                                liquid_bridge<S>(typename liquid_bridge<S>::params{
+                                    S(1e-9), S(0.07), S(0.1), S(1e-3)}));
+  instantiate<contact<Bridge, T3>, 3, S>(contact<Bridge, T3>(b, T3(S(1e4), S(0), S(0.5))));
 }
 
 template void all<float>();

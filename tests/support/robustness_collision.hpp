@@ -43,7 +43,7 @@ void check_outcome(verdict& v, const Law& law, double m, double impact,
               "separated with a non-finite or non-positive contact time", r.contact_time);
   }
   // Undamped energy bound on the deepest overlap (damping and hysteresis only remove energy).
-  const double bound = law.max_overlap(m, impact);
+  const double bound = cohesive::collision_law::max_overlap(law, m, impact);
   if (o.tolerance <= 1e-6 && std::isfinite(bound))
     v.require(r.max_overlap <= bound * (1 + 1e-4) + 1e-300, "max_overlap above the undamped bound",
               r.max_overlap, bound);
