@@ -47,8 +47,8 @@
 //   loop energy of a cycle to δ_max and back to 0: ½ (k_1 + k_c)(k_2 − k_1) δ_max²/(k_2 + k_c)
 //   (the triangle between the three lines);
 //   undamped rebound energy ½ m_eff v² − that, δ_max = v sqrt(m_eff/k_1) (up to δ*): a pair
-//   sticks where k_c (k_2 − k_1)² > k_1² (k_2 + k_c), a window of impact speeds
-//   (Singh, Magnanimo & Luding, arXiv:1503.03720 (2015), Sect. 4).
+//   sticks where k_c (k_2 − k_1)² > k_1² (k_2 + k_c), a window of impact speeds (derived in
+//   docs/models.md from the two closed forms above).
 //
 // Conventions and traps:
 //   - R* = R_i R_j/(R_i + R_j) is the effective radius; Luding's a_12 = 2 a_1 a_2/(a_1 + a_2)
