@@ -27,11 +27,13 @@
 //
 // γ must be positive: with γ = 0 the reduced variables degenerate (δ_c = 0); use a Hertz law.
 //
-// No lane (packet) kernel: the inversion a(δ) needs cbrt, which detail/lanes.hpp lacks, so this
-// law has no history_of and the batch drivers evaluate it pair by pair (scalar).
+// Kernels written once on a value type V (the scalar, or detail::lanes for the batch drivers):
+// the scalar code branches (δ/δ_c above 1000 or not; the contact held or not), lanes compute
+// both sides and select; the cube root of Cardano's formula is std::cbrt lane by lane, so that
+// lanes and scalar give the same bits.
 //
 // Out of domain: the kernels are total: NaN δ gives 0 and resets the history, δ = +inf gives
-// +inf; the dashpot is 0 where η_n0, η_n0 m_eff δ̇ or a is 0 (also by underflow), so finite
+// N_el = +inf (and a NaN total where the dashpot, at an infinite radius, pulls); the dashpot is 0 where η_n0, η_n0 m_eff δ̇ or a is 0 (also by underflow), so finite
 // inputs never give NaN. N_el = F_c y³(y³ − 2) is multiplied in the order that stays finite
 // wherever the product is (tiny F_c with huge y, huge F_c at y³ = 2).
 #pragma once
@@ -53,8 +55,22 @@ enum class jkr_detachment {
   displacement_limit,  ///< at δ = −3^{2/3} δ_c, the end of the stable branch (fixed grips)
 };
 
+/// The per-contact state on a value type V: `formed` is 1 while the contact holds, 0 otherwise;
+/// `{}` is a pair not in contact.
+template <class V>
+struct jkr_history {
+  V formed = V(0);
+};
+
+/// The history where a lane mask holds, {} elsewhere (detail::reset_where_not).
+template <class Mask, class V>
+COHESIVE_HD COHESIVE_INLINE jkr_history<V> keep_history(const Mask& on,
+                                                       const jkr_history<V>& h) noexcept {
+  return {keep(on, h.formed)};
+}
+
 template <class Scalar = double>
-class jkr {
+class jkr : public detail::scalar_kernels<jkr<Scalar>, Scalar, jkr_history<Scalar>> {
  public:
   using scalar_type = Scalar;
 
@@ -68,9 +84,9 @@ class jkr {
   using params_type = params;
 
   /// `formed` is 1 while the contact holds, 0 otherwise; `{}` is a pair not in contact.
-  struct history_type {
-    Scalar formed = Scalar(0);
-  };
+  using history_type = jkr_history<Scalar>;
+  template <class V>
+  using history_of = jkr_history<V>;
 
   static parameter_check check(const params& p) noexcept {
     return detail::first_violation(
@@ -133,36 +149,46 @@ class jkr {
     return jkr(at_radius(m, effective_radius).parameters());
   }
 
-  // ---- kernels (scalar) ----------------------------------------------------------------
+  // ---- kernels ---------------------------------------------------------------------------
 
-  /// Held: δ above the detachment overlap; not formed: δ > 0.
-  COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
-    return h.formed > Scalar(0) ? detachment_overlap() < overlap : Scalar(0) < overlap;
+  /// Held: δ above the detachment overlap; not formed: δ > 0 (a mask for lanes).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap, const jkr_history<V>& h) const noexcept {
+    const auto held = V(0) < h.formed;
+    return (held && V(detachment_overlap()) < overlap) || (!held && V(0) < overlap);
   }
 
   /// N = N_el(a) + η_n0 m_eff a δ̇ while engaged (the history set), else 0 (the history reset).
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
-                                                     Scalar effective_mass,
-                                                     history_type& h) const noexcept {
-    if (!engaged(overlap, h)) {
-      h = history_type{};
-      return {Scalar(0), Scalar(0), Scalar(0)};
-    }
-    h.formed = Scalar(1);
-    const Scalar y = reduced_root(overlap / delta_c_);
-    const Scalar y3 = y * y * y;
-    const Scalar el = elastic_of(y3);
-    // No dashpot where η_n0, η_n0 m_eff δ̇ (underflowing) or a (where a_c underflows) is 0:
-    // never inf·0.
-    const Scalar a = a_c_ * (y * y);
-    const Scalar c =
-        p_.damping == Scalar(0) ? Scalar(0) : p_.damping * (effective_mass * overlap_rate);
-    const Scalar damp = c == Scalar(0) || a == Scalar(0) ? Scalar(0) : c * a;
-    return {el + damp, el, damp};
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(const V& overlap,
+                                                               const V& overlap_rate,
+                                                               const V& effective_mass,
+                                                               jkr_history<V>& h) const noexcept {
+    const auto on = engaged(overlap, h);
+    const normal_force_parts<V> n = detail::when(on, [&] {
+      const V y = reduced_root(overlap / V(delta_c_));
+      const V el = elastic_of(y * y * y);
+      // No dashpot where η_n0, η_n0 m_eff δ̇ (underflowing) or a (where a_c underflows) is 0:
+      // never inf·0.
+      const V a = V(a_c_) * (y * y);
+      const V c = p_.damping == Scalar(0) ? V(0) : V(p_.damping) * (effective_mass * overlap_rate);
+      const V damp = detail::when(!(c == V(0)) && !(a == V(0)), [&] { return c * a; }, V(0));
+      return normal_force_parts<V>{el + damp, el, damp};
+    });
+    h.formed = detail::when(on, [] { return V(1); }, V(0));
+    return n;
   }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& h) const noexcept {
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
+                                      const V& effective_mass, jkr_history<V>& h) const noexcept {
     return force_parts(overlap, overlap_rate, effective_mass, h).total;
+  }
+  using scalar_base = detail::scalar_kernels<jkr<Scalar>, Scalar, jkr_history<Scalar>>;
+  using scalar_base::force;
+  using scalar_base::force_parts;
+  /// The scalar signature of engaged (the contract's).
+  COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
+    return engaged<Scalar>(overlap, h);
   }
 
   /// N_el(δ) on the stable branch where the law acts with history h, else 0.
@@ -184,45 +210,33 @@ class jkr {
   /// Δ ≤ −3^{2/3} or NaN, +inf for Δ = +inf. Ferrari: the resolvent cubic m³ + (Δ/3) m − 2/9 = 0
   /// by Cardano, y = ½[sqrt(2m) + sqrt(−2m + (8/3)/sqrt(2m))], then Newton on 3y⁴ − 4y − Δ
   /// (convex for y > 0: a step from either side of the root lands above it, and the iterates
-  /// then fall monotonically).
-  COHESIVE_HD static Scalar reduced_root(Scalar delta) noexcept {
+  /// then fall monotonically). V the scalar or lanes.
+  template <class V>
+  COHESIVE_HD static V reduced_root(const V& delta) noexcept {
+    using detail::max;
     using std::cbrt;
-    using std::sqrt;
-    const Scalar y_min = Scalar(1) / cbrt(Scalar(3));
-    if (!(delta > -cbrt3_sq())) return y_min;
-    if (!(delta - delta == Scalar(0))) return delta;  // +inf (NaN returned above)
-    Scalar y;
-    if (delta > Scalar(1000)) {
-      // 3y⁴ = Δ + 4y: two fixed-point steps from (Δ/3)^{1/4} (contraction 1/(3y³) < 5e-3).
-      const Scalar third = delta / Scalar(3);
-      y = sqrt(sqrt(third));
-      y = sqrt(sqrt(third + Scalar(4) / Scalar(3) * y));
-      y = sqrt(sqrt(third + Scalar(4) / Scalar(3) * y));
+    const V y_min = V(Scalar(1) / cbrt(Scalar(3)));
+    V y;
+    if constexpr (detail::is_lanes<V>::value) {
+      y = select(V(1000) < delta, large_root(delta), cardano_root(delta));
     } else {
-      // Cardano with P = Δ/9: u³ = 1/9 + sqrt(1/81 + P³), m = u − P/u. For P ≥ 0 the
-      // difference is rewritten without cancellation, m = (2/9) u² / (u⁴ + u² P + P²)
-      // (from u⁶ − P³ = (2/9) u³).
-      const Scalar P = delta / Scalar(9);
-      const Scalar disc = Scalar(1) / Scalar(81) + P * P * P;
-      const Scalar S = sqrt(disc > Scalar(0) ? disc : Scalar(0));
-      const Scalar u = cbrt(Scalar(1) / Scalar(9) + S);
-      const Scalar u2 = u * u;
-      const Scalar m = P >= Scalar(0) ? Scalar(2) / Scalar(9) * u2 / (u2 * u2 + u2 * P + P * P)
-                                      : u - P / u;
-      const Scalar r = sqrt(Scalar(2) * m);
-      const Scalar q = Scalar(8) / Scalar(3) / r - r * r;
-      y = Scalar(0.5) * (r + sqrt(q > Scalar(0) ? q : Scalar(0)));
+      if (!(delta > -cbrt3_sq())) return y_min;
+      if (!(delta - delta == Scalar(0))) return delta;  // +inf (NaN returned above)
+      y = delta > Scalar(1000) ? large_root(delta) : cardano_root(delta);
     }
     for (int it = 0; it < 2; ++it) {
-      const Scalar y3 = y * y * y;
-      const Scalar slope = Scalar(12) * y3 - Scalar(4);
-      if (!(slope > Scalar(0))) break;
-      const Scalar residual = Scalar(3) * (y3 * y) - Scalar(4) * y - delta;
-      const Scalar next = y - residual / slope;
-      if (!(next >= y_min)) break;
-      y = next;
+      const V y3 = y * y * y;
+      const V slope = V(12) * y3 - V(4);
+      const V residual = V(3) * (y3 * y) - V(4) * y - delta;
+      const V next = y - residual / slope;
+      y = detail::when(V(0) < slope && y_min <= next, [&] { return next; }, y);
     }
-    return y < y_min ? y_min : y;
+    y = max(y, y_min);
+    if constexpr (detail::is_lanes<V>::value) {
+      y = select(delta - delta == V(0), y, delta);  // +inf stays +inf, NaN goes on to …
+      y = select(V(-cbrt3_sq()) < delta, y, y_min);  // … the end of the branch, as below it
+    }
+    return y;
   }
 
   // ---- parameters ----------------------------------------------------------------------
@@ -296,9 +310,38 @@ class jkr {
   }
   /// N_el = F_c y³ (y³ − 2), multiplied in the order that cannot overflow where the product
   /// is finite: F_c (y³ (y³ − 2)) for F_c > 1, (F_c y³)(y³ − 2) otherwise.
-  COHESIVE_HD Scalar elastic_of(Scalar y3) const noexcept {
-    const Scalar t = y3 - Scalar(2);
-    return f_c_ > Scalar(1) ? f_c_ * (y3 * t) : (f_c_ * y3) * t;
+  template <class V>
+  COHESIVE_HD V elastic_of(const V& y3) const noexcept {
+    const V t = y3 - V(2);
+    return f_c_ > Scalar(1) ? V(f_c_) * (y3 * t) : (V(f_c_) * y3) * t;
+  }
+  /// Δ > 1000: 3y⁴ = Δ + 4y, two fixed-point steps from (Δ/3)^{1/4} (contraction 1/(3y³) < 5e-3).
+  template <class V>
+  COHESIVE_HD static V large_root(const V& delta) noexcept {
+    using std::sqrt;
+    const V third = delta / V(3);
+    V y = sqrt(sqrt(third));
+    y = sqrt(sqrt(third + V(Scalar(4) / Scalar(3)) * y));
+    return sqrt(sqrt(third + V(Scalar(4) / Scalar(3)) * y));
+  }
+  /// Cardano with P = Δ/9: u³ = 1/9 + sqrt(1/81 + P³), m = u − P/u. For P ≥ 0 the difference is
+  /// rewritten without cancellation, m = (2/9) u² / (u⁴ + u² P + P²) (from u⁶ − P³ = (2/9) u³).
+  template <class V>
+  COHESIVE_HD static V cardano_root(const V& delta) noexcept {
+    using detail::max;
+    using std::cbrt;
+    using std::sqrt;
+    const V P = delta / V(9);
+    const V disc = V(Scalar(1) / Scalar(81)) + P * P * P;
+    const V S = sqrt(max(disc, V(0)));
+    const V u = cbrt(V(Scalar(1) / Scalar(9)) + S);
+    const V u2 = u * u;
+    const V m = detail::when(V(0) <= P, [&] {
+      return V(Scalar(2) / Scalar(9)) * u2 / (u2 * u2 + u2 * P + P * P);
+    }, u - P / u);
+    const V r = sqrt(V(2) * m);
+    const V q = V(Scalar(8) / Scalar(3)) / r - r * r;
+    return V(Scalar(0.5)) * (r + sqrt(max(q, V(0))));
   }
   static Scalar antiderivative(Scalar y) noexcept {
     const Scalar y3 = y * y * y;

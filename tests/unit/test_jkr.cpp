@@ -10,12 +10,15 @@
 // gives 3y⁴ an error of 2ε_T relative, so 8 ε_T S allows the Newton step's own roundings and
 // those of a_c, δ_c (each a few roundings).
 #include <catch2/catch.hpp>
+#include <cohesive/batch.hpp>
 #include <cohesive/collision.hpp>
+#include <cohesive/detail/lanes.hpp>
 #include <cohesive/jkr.hpp>
 #include <cohesive/pair_law.hpp>
 #include <cohesive/pairs.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -388,7 +391,8 @@ TEST_CASE("jkr: undamped critical velocity from energy conservation; Thornton-Ni
 
 TEST_CASE("jkr in a whole contact: friction while held, the batch drivers' scalar path",
           "[jkr][contact]") {
-  // A law without lane kernels composes with Cundall-Strack and is batched pair by pair; the
+  // The law composes with Cundall-Strack and goes through batch_evaluate_pairs with one history
+  // object per pair; the
   // contact acts (with its friction) while the law holds it, below δ = 0 too.
   using law_t = jkr<double>;
   using contact_t = cohesive::contact<law_t, cohesive::cundall_strack<double, 3>>;
@@ -429,4 +433,84 @@ TEST_CASE("jkr in a whole contact: friction while held, the batch drivers' scala
   for (int k = 0; k < 3; ++k) CHECK(f[static_cast<std::size_t>(k)] == rs.force[k]);
   CHECK(objects[0].normal().formed == scalar.normal().formed);
   CHECK(rs.normal_force < 0);
+}
+
+// ---- lanes -------------------------------------------------------------------------------
+
+TEMPLATE_TEST_CASE("jkr: lane kernels equal the scalar kernels bit for bit", "[jkr][generic]",
+                   float, double) {
+  using S = TestType;
+  using V = cohesive::detail::lanes<S>;
+  constexpr std::size_t W = V::width;
+  STATIC_REQUIRE(cohesive::detail::lane_law<jkr<S>> == cohesive::detail::packet_info<S>::vectorised);
+  for (const jkr_detachment rule : {jkr_detachment::force_minimum, jkr_detachment::displacement_limit}) {
+    const jkr<S> law({S(1e9), S(5e-6), S(0.05), S(3e5), rule});
+    const S dc = law.critical_overlap();
+    std::mt19937 rng(17);
+    // from beyond the break (−2.5 δ_c) to deep loading (above the Δ = 1000 switch), small walks
+    // across the landmarks and jumps
+    std::uniform_real_distribution<double> u(-2.5, 1500), rate(-1, 1), small(-0.05, 0.05);
+    std::vector<cohesive::jkr_history<S>> scalar_h(W);
+    cohesive::jkr_history<V> lane_h{};
+    S d[W];
+    for (std::size_t k = 0; k < W; ++k) d[k] = static_cast<S>(u(rng)) * dc;
+    for (int step = 0; step < 6000; ++step) {
+      S v[W], m[W], out[W], el[W], damp[W], hist[W];
+      for (std::size_t k = 0; k < W; ++k) {
+        d[k] = step % 40 == 0 ? static_cast<S>(u(rng) / (step % 80 == 0 ? 1 : 300)) * dc
+                              : d[k] + static_cast<S>(small(rng)) * dc;
+        v[k] = static_cast<S>(rate(rng));
+        m[k] = S(2e-12);
+        hist[k] = scalar_h[k].formed;
+      }
+      if (step % 13 == 0) d[0] = std::numeric_limits<S>::quiet_NaN();
+      if (step % 17 == 0) d[W - 1] = law.detachment_overlap();  // exactly at the break
+      if (step % 19 == 0) d[W / 2] = std::numeric_limits<S>::infinity();
+      if (step % 23 == 0) d[W / 2] = S(0);  // exactly at touch
+      lane_h.formed = V::load(hist);
+      const auto parts = law.force_parts(V::load(d), V::load(v), V::load(m), lane_h);
+      parts.total.store(out);
+      parts.elastic.store(el);
+      parts.damping.store(damp);
+      lane_h.formed.store(hist);
+      for (std::size_t k = 0; k < W; ++k) {
+        auto copy = scalar_h[k];
+        const auto sp = law.force_parts(d[k], v[k], m[k], scalar_h[k]);
+        const S f = law.force(d[k], v[k], m[k], copy);
+        INFO("δ/δ_c = " << d[k] / dc);
+        CHECK(std::memcmp(&out[k], &sp.total, sizeof(S)) == 0);
+        CHECK(std::memcmp(&el[k], &sp.elastic, sizeof(S)) == 0);
+        CHECK(std::memcmp(&damp[k], &sp.damping, sizeof(S)) == 0);
+        CHECK(std::memcmp(&hist[k], &scalar_h[k].formed, sizeof(S)) == 0);
+        CHECK(std::memcmp(&f, &sp.total, sizeof(S)) == 0);  // (NaN at δ = +inf with δ̇ < 0)
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("jkr: batch_force in lanes equals the scalar loop, histories included",
+                   "[jkr][generic]", float, double) {
+  using S = TestType;
+  const jkr<S> law({S(1e9), S(5e-6), S(0.05), S(3e5)});
+  const S dc = law.critical_overlap();
+  const std::size_t n = 37;  // packets and a tail
+  std::vector<S> d(n), v(n), m(n, S(2e-12)), f(n), scalar_f(n), flat(n), fflat(n);
+  std::vector<cohesive::jkr_history<S>> objects(n), scalar(n);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.5, 8), rate(-1, 1);
+  for (int step = 0; step < 300; ++step) {
+    for (std::size_t i = 0; i < n; ++i) {
+      d[i] = static_cast<S>(u(rng)) * dc;
+      v[i] = static_cast<S>(rate(rng));
+      scalar_f[i] = law.force(d[i], v[i], m[i], scalar[i]);
+    }
+    cohesive::batch_force(law, n, d.data(), v.data(), m.data(), objects.data(), f.data());
+    cohesive::batch_force(law, n, d.data(), v.data(), m.data(), flat.data(), fflat.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      CHECK(f[i] == scalar_f[i]);
+      CHECK(fflat[i] == scalar_f[i]);
+      CHECK(objects[i].formed == scalar[i].formed);
+      CHECK(flat[i] == scalar[i].formed);
+    }
+  }
 }

@@ -177,6 +177,13 @@ struct lanes {
   friend lanes max(const lanes& a, const lanes& b) noexcept { return select(a < b, b, a); }
   friend lanes min(const lanes& a, const lanes& b) noexcept { return select(b < a, b, a); }
   friend lanes sqrt(const lanes& x) noexcept { return wrap(exact_sqrt(x.p)); }
+  /// std::cbrt lane by lane (no packet cube root in Eigen): the same bits as the scalar code.
+  friend lanes cbrt(const lanes& x) noexcept {
+    Scalar a[width];
+    x.store(a);
+    for (Scalar& lane : a) lane = std::cbrt(lane);
+    return load(a);
+  }
   friend lanes fabs(const lanes& x) noexcept { return wrap(Eigen::internal::pabs(x.p)); }
   /// Lanes where the mask is clear become +0 (a cheap select against zero).
   friend lanes choose(const mask& m, const lanes& a, const lanes& b) noexcept {
