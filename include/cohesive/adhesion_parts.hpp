@@ -78,12 +78,36 @@ struct pull_with_tail {
   }
 };
 
+/// The kernels of a stateless part with no damping, from its elastic_force(δ) (CRTP base):
+/// force_parts {N_el, N_el, 0} and both force overloads. Scalar only.
+template <class Part, class Scalar>
+struct elastic_only_kernels {
+  using history_type = stateless_history;
+  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar /*rate*/,
+                                                     Scalar /*mass*/,
+                                                     history_type&) const noexcept {
+    const Scalar el = self().elastic_force(overlap);
+    return {el, el, Scalar(0)};
+  }
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/,
+                           history_type&) const noexcept {
+    return self().elastic_force(overlap);
+  }
+  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/) const noexcept {
+    return self().elastic_force(overlap);
+  }
+
+ private:
+  COHESIVE_HD const Part& self() const noexcept { return static_cast<const Part&>(*this); }
+};
+
 }  // namespace detail
 
 /// The reversible adhesion: −f_0 in contact, a linear tail −k_a(δ + f_0/k_a) on approach and on
 /// separation, for −f_0/k_a < δ < 0; stateless.
 template <class Scalar = double>
-class reversible_adhesion {
+class reversible_adhesion
+    : public detail::elastic_only_kernels<reversible_adhesion<Scalar>, Scalar> {
  public:
   using scalar_type = Scalar;
   struct params {
@@ -113,20 +137,8 @@ class reversible_adhesion {
     return Scalar(0) < overlap;
   }
 
-  // Scalar kernels only (no lanes: the batch drivers take the scalar path).
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar /*rate*/,
-                                                     Scalar /*mass*/,
-                                                     history_type&) const noexcept {
-    const Scalar el = elastic_force(overlap);
-    return {el, el, Scalar(0)};
-  }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/,
-                           history_type&) const noexcept {
-    return elastic_force(overlap);
-  }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/) const noexcept {
-    return elastic_force(overlap);
-  }
+  // Scalar kernels only (no lanes: the batch drivers take the scalar path): force and
+  // force_parts from elastic_force (detail::elastic_only_kernels).
 
   /// N_adh(δ): −f_0, −k_a(δ + r) on the tail, 0 beyond.
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {
@@ -229,7 +241,7 @@ enum class sjkr_area {
 
 /// The overlap-area cohesion −k_coh A(δ) for δ > 0 (stateless).
 template <class Scalar = double>
-class sjkr_cohesion {
+class sjkr_cohesion : public detail::elastic_only_kernels<sjkr_cohesion<Scalar>, Scalar> {
  public:
   using scalar_type = Scalar;
   struct params {
@@ -264,20 +276,8 @@ class sjkr_cohesion {
     effective_radius_ = small_ * (large_ / sum_);
   }
 
-  // Scalar kernels only (no lanes: the batch drivers take the scalar path).
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar /*rate*/,
-                                                     Scalar /*mass*/,
-                                                     history_type&) const noexcept {
-    const Scalar el = elastic_force(overlap);
-    return {el, el, Scalar(0)};
-  }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/,
-                           history_type&) const noexcept {
-    return elastic_force(overlap);
-  }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/) const noexcept {
-    return elastic_force(overlap);
-  }
+  // Scalar kernels only (no lanes: the batch drivers take the scalar path): force and
+  // force_parts from elastic_force (detail::elastic_only_kernels).
 
   /// −k_coh A(δ) for δ > 0, else 0.
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {

@@ -164,14 +164,8 @@ class dmt_hooke_hysteretic
   /// Normal force, updating the branch history; δ ≤ 0 (or NaN) returns 0 and resets `h`.
   template <class V>
   COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
-                                      const V& effective_mass,
-                                      hysteretic_history<V>& h) const noexcept {
-    const auto contact = V(0) < overlap;
-    const V n = detail::when(contact, [&] {
-      return update(overlap, h) + damping_kernel(overlap_rate, effective_mass);
-    });
-    detail::reset_where_not(contact, h);
-    return n;
+                                      const V& effective_mass, hysteretic_history<V>& h) const noexcept {
+    return force_parts(overlap, overlap_rate, effective_mass, h).total;
   }
 
   /// The same force split into elastic and viscous parts, updating `h` likewise.
@@ -179,14 +173,9 @@ class dmt_hooke_hysteretic
   COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(
       const V& overlap, const V& overlap_rate, const V& effective_mass,
       hysteretic_history<V>& h) const noexcept {
-    const auto contact = V(0) < overlap;
-    const normal_force_parts<V> n = detail::when(contact, [&] {
-      const V el = update(overlap, h);
-      const V damp = damping_kernel(overlap_rate, effective_mass);
-      return normal_force_parts<V>{el + damp, el, damp};
-    });
-    detail::reset_where_not(contact, h);
-    return n;
+    return detail::in_contact(
+        overlap, h, [&] { return update(overlap, h); },
+        [&] { return damping_kernel(overlap_rate, effective_mass); });
   }
 
   // The contract's scalar signatures (detail::scalar_kernels).

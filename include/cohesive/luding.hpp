@@ -203,12 +203,7 @@ class luding : public detail::scalar_kernels<luding<Scalar>, Scalar, luding_hist
   template <class V>
   COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
                                       const V& effective_mass, luding_history<V>& h) const noexcept {
-    const auto contact = V(0) < overlap;
-    const V n = detail::when(contact, [&] {
-      return update(overlap, h) + damping_kernel(overlap_rate, effective_mass);
-    });
-    detail::reset_where_not(contact, h);
-    return n;
+    return force_parts(overlap, overlap_rate, effective_mass, h).total;
   }
 
   /// The same force split into elastic and viscous parts, updating h likewise.
@@ -216,14 +211,9 @@ class luding : public detail::scalar_kernels<luding<Scalar>, Scalar, luding_hist
   COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(
       const V& overlap, const V& overlap_rate, const V& effective_mass,
       luding_history<V>& h) const noexcept {
-    const auto contact = V(0) < overlap;
-    const normal_force_parts<V> n = detail::when(contact, [&] {
-      const V el = update(overlap, h);
-      const V damp = damping_kernel(overlap_rate, effective_mass);
-      return normal_force_parts<V>{el + damp, el, damp};
-    });
-    detail::reset_where_not(contact, h);
-    return n;
+    return detail::in_contact(
+        overlap, h, [&] { return update(overlap, h); },
+        [&] { return damping_kernel(overlap_rate, effective_mass); });
   }
 
   using scalar_base = detail::scalar_kernels<luding<Scalar>, Scalar, luding_history<Scalar>>;

@@ -168,6 +168,22 @@ COHESIVE_HD COHESIVE_INLINE void reset_where_not(const Mask& on, History& h) noe
   }
 }
 
+/// The kernel of a law that acts while δ > 0 and keeps a history: N_el = elastic() (which may
+/// move h), the viscous part damping(); zeros and h reset to {} where δ ≤ 0 or NaN.
+template <class V, class History, class Elastic, class Damping>
+COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> in_contact(const V& overlap, History& h,
+                                                             Elastic&& elastic,
+                                                             Damping&& damping) noexcept {
+  const auto contact = V(0) < overlap;
+  const normal_force_parts<V> n = when(contact, [&] {
+    const V el = elastic();
+    const V damp = damping();
+    return normal_force_parts<V>{el + damp, el, damp};
+  });
+  reset_where_not(contact, h);
+  return n;
+}
+
 }  // namespace detail
 
 /// The history of a stateless law: empty, `{}` for every contact.
