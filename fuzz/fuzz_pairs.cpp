@@ -1,7 +1,8 @@
 // fuzz/fuzz_pairs.cpp: batch_evaluate_pairs (batch.hpp), a host's pair loop in SIMD lanes, on
 // arbitrary scenes.
 //
-// Input bytes → a law (as fuzz_normal_laws), a Cundall–Strack slider, 3D or 2D, float or double;
+// Input bytes → a law (as fuzz_normal_laws), a Cundall–Strack slider or a Hertz–Mindlin one
+// (k_t = 8G*a, both unloading rules, the stored radius as an array), 3D or 2D, float or double;
 // 1 … 24 atoms whose positions, velocities, spins, radii and masses are either tame (a jiggled
 // row of touching spheres) or anything at all (raw bit patterns, ±inf, NaN, huge, zero,
 // negative); 0 … 200 pairs of arbitrary atoms (self pairs, repeats, any order: every block,
@@ -40,7 +41,27 @@ bool finite(T x) {
   return x - x == T(0);
 }
 
-template <class Law, int Dim>
+/// The tangential part: Cundall–Strack with k_t = kt, or Mindlin with G* = kt (k_t = 8G*a).
+template <class T, int Dim, bool Mindlin>
+using slider_t = std::conditional_t<Mindlin, cohesive::mindlin<T, Dim>, cohesive::cundall_strack<T, Dim>>;
+
+template <class T, int Dim, bool Mindlin>
+slider_t<T, Dim, Mindlin> make_slider(byte_source& in, T kt, T gt, T mu) {
+  if constexpr (Mindlin) {
+    typename cohesive::mindlin<T, Dim>::params p{};
+    p.shear_modulus = kt;
+    p.damping = gt;
+    p.friction = mu;
+    p.damping_per_radius = in.flag() ? fuzz::nonnegative<T>(in, -3, 6) : T(0);
+    p.unloading = in.flag() ? cohesive::mindlin_unloading::rescale : cohesive::mindlin_unloading::keep;
+    return cohesive::mindlin<T, Dim>(p);
+  } else {
+    (void)in;
+    return cohesive::cundall_strack<T, Dim>(kt, gt, mu, cohesive::coulomb_limit::thornton);
+  }
+}
+
+template <class Law, int Dim, bool Mindlin = false>
 void run(byte_source& in) {
   using T = typename Law::scalar_type;
   constexpr std::size_t D = Dim, A = Dim == 3 ? 3 : 1;
@@ -50,8 +71,9 @@ void run(byte_source& in) {
   const ld scale = robustness::overlap_scale(law);
   const T kt = fuzz::positive<T>(in, -3, 6), gt = fuzz::nonnegative<T>(in, -3, 3);
   const T mu = to<T>(in.unit() * 1.5L);
-  const cohesive::cundall_strack<T, Dim> slider(kt, gt, mu, cohesive::coulomb_limit::thornton);
-  const cohesive::contact<Law, cohesive::cundall_strack<T, Dim>> c(law, slider);
+  using Slider = slider_t<T, Dim, Mindlin>;
+  const Slider slider = make_slider<T, Dim, Mindlin>(in, kt, gt, mu);
+  const cohesive::contact<Law, Slider> c(law, slider);
   const T dt = to<T>(in.log_uniform(-7, -2));
 
   const std::size_t atoms = 1 + in.below(24), n = in.below(201);
@@ -87,24 +109,27 @@ void run(byte_source& in) {
     second[p] = static_cast<int>(in.below(4) == 0 || next >= atoms
                                      ? in.below(static_cast<unsigned>(atoms)) : next);
   }
-  auto spring = block<T>(D * n), offset = block<T>(n);
+  auto spring = block<T>(D * n), offset = block<T>(n), stored_radius = block<T>(n);
   const bool arbitrary_history = in.below(4) == 0;
   for (std::size_t p = 0; p < n; ++p) {
     for (std::size_t k = 0; k < D; ++k)
       spring[k * n + p] = arbitrary_history ? fuzz::anything<T>(in, scale) : T(0);
     offset[p] = arbitrary_history ? fuzz::anything<T>(in, scale) : T(0);
+    stored_radius[p] = arbitrary_history && Mindlin ? fuzz::anything<T>(in, 1) : T(0);
   }
   cohesive::batch_contact_history<T, Dim> h{};
   h.normal_history = offset.get();
   for (std::size_t k = 0; k < D; ++k) h.spring[k] = spring.get() + k * n;
+  if (Mindlin) h.contact_radius = stored_radius.get();
   // The scalar loop's histories, from the same start, for the checks.
-  using C = cohesive::contact<Law, cohesive::cundall_strack<T, Dim>>;
+  using C = cohesive::contact<Law, Slider>;
   using H = typename C::history_type;
   std::vector<H> scalar(n);
   for (std::size_t p = 0; p < n; ++p) {
-    typename cohesive::cundall_strack<T, Dim>::history_type spring_scratch{};
+    typename Slider::history_type spring_scratch{};
     auto& sp = scalar[p].H::tangential_slot::ref(spring_scratch);
     for (std::size_t k = 0; k < D; ++k) sp.spring[k] = spring[k * n + p];
+    if constexpr (Mindlin) sp.radius = stored_radius[p];
     typename Law::history_type normal_scratch{};
     auto& hn = scalar[p].H::normal_slot::ref(normal_scratch);
     if constexpr (!std::is_empty<typename Law::history_type>::value) hn.unloading_offset = offset[p];
@@ -137,7 +162,11 @@ void run(byte_source& in) {
         scalar_finite = scalar_finite && finite(sh.tangential().spring[k]);
         length = std::max(length, std::fabs(sh.tangential().spring[k]));
       }
-      const bool representable = kt * length < std::sqrt(std::numeric_limits<T>::max()) / T(4);
+      // k_t: kt, or 8 G* a at this step's radius (Mindlin)
+      T stiffness = kt;
+      if constexpr (Mindlin) stiffness = T(8) * kt * std::fabs(sh.tangential().radius);
+      const bool representable =
+          finite(stiffness) && stiffness * length < std::sqrt(std::numeric_limits<T>::max()) / T(4);
       for (std::size_t k = 0; k < D; ++k)
         if (scalar_finite && representable)
           verdict.require(finite(spring[k * n + p]), "finite inputs, finite scalar spring: the batch spring must be finite",
@@ -146,6 +175,7 @@ void run(byte_source& in) {
     if (!out) continue;
     bool fresh = true;
     for (std::size_t k = 0; k < D; ++k) fresh = fresh && spring[k * n + p] == T(0);
+    if constexpr (Mindlin) fresh = fresh && stored_radius[p] == T(0);
     if constexpr (!std::is_empty<typename Law::history_type>::value) fresh = fresh && offset[p] == T(0);
     verdict.require(fresh, "a pair out of contact must leave a fresh history", L(g.overlap), 0);
   }
@@ -156,7 +186,11 @@ void run(byte_source& in) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   byte_source in(data, size);
-  switch (in.below(12)) {
+  switch (in.below(16)) {
+    case 12: run<cohesive::dmt_hertz<float>, 3, true>(in); break;
+    case 13: run<cohesive::dmt_hertz<double>, 3, true>(in); break;
+    case 14: run<cohesive::jkr_hooke<double>, 2, true>(in); break;
+    case 15: run<cohesive::dmt_hooke_hysteretic<float>, 3, true>(in); break;
     case 0: run<cohesive::jkr_hooke<float>, 3>(in); break;
     case 1: run<cohesive::jkr_hooke<double>, 3>(in); break;
     case 2: run<cohesive::dmt_hertz<float>, 3>(in); break;

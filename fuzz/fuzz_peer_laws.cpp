@@ -13,9 +13,12 @@
 // not engaged returns zeros and resets its history to {}, no NaN from finite inputs within 10⁶
 // of the law's length scale, nor from a dashpot whose factors are representable) and against
 // the law's own closed forms in long double (check_law): for a composition, that its force is
-// exactly the sum of its two parts evaluated alone, each on its own history.
+// exactly the sum of its two parts evaluated alone, each on its own history. And the lane
+// kernels (detail/lanes.hpp, which the batch drivers take): the same call in every lane gives
+// the scalar kernel's force parts, engagement and history bit for bit.
 #include <cohesive/adhesion_parts.hpp>
 #include <cohesive/adhesive.hpp>
+#include <cohesive/batch.hpp>
 #include <cohesive/dmt_hertz.hpp>
 #include <cohesive/jkr.hpp>
 #include <cohesive/jkr_hooke.hpp>
@@ -102,6 +105,70 @@ bool elastic_claim(const cohesive::with_adhesion<Rep, Adh>& l, typename Rep::sca
          std::isfinite(l.adhesion_part().elastic_force(d, h.adhesion()));
 }
 
+/// Equal with the same sign (±0 told apart), or both NaN.
+template <class T>
+bool same_value(T a, T b) noexcept {
+  return (std::isnan(a) && std::isnan(b)) || (a == b && std::signbit(a) == std::signbit(b));
+}
+
+/// The lane kernels at (δ, δ̇, m) from history `before` in every lane against the scalar call's
+/// force parts and history h1 (bit for bit, NaN for NaN).
+template <class Law>
+void check_lanes(robustness::verdict& v, const Law& law, typename Law::scalar_type d,
+                 typename Law::scalar_type rate, typename Law::scalar_type m,
+                 const typename Law::history_type& before,
+                 const cohesive::normal_force_parts<typename Law::scalar_type>& parts,
+                 const typename Law::history_type& h1) {
+  if constexpr (cohesive::detail::lane_law<Law>) {
+    using T = typename Law::scalar_type;
+    using H = typename Law::history_type;
+    using V = cohesive::detail::lanes<T>;
+    using LH = typename Law::template history_of<V>;
+    constexpr std::size_t K = cohesive::detail::history_fields<H, T>, W = V::width;
+    LH lh{};
+    T fields[K > 0 ? K : 1] = {};
+    if constexpr (K > 0) {
+      std::memcpy(fields, &before, sizeof(H));
+      V lf[K];
+      for (std::size_t q = 0; q < K; ++q) lf[q] = V(fields[q]);
+      std::memcpy(&lh, lf, sizeof(LH));
+    }
+    const bool on = cohesive::engaged(law, d, before);
+    const auto lane_on = cohesive::engaged(law, V(d), lh);
+    v.require(on ? all(lane_on) : !any(lane_on), "lanes: engaged differs from the scalar's");
+    const cohesive::normal_force_parts<V> lp = law.force_parts(V(d), V(rate), V(m), lh);
+    T total[W], elastic[W], damping[W];
+    lp.total.store(total);
+    lp.elastic.store(elastic);
+    lp.damping.store(damping);
+    for (std::size_t k = 0; k < W; ++k) {
+      v.require(same_value(total[k], parts.total),
+                "lanes: the force differs from the scalar kernel's", L(total[k]), L(parts.total));
+      v.require(same_value(elastic[k], parts.elastic),
+                "lanes: the elastic part differs from the scalar kernel's", L(elastic[k]),
+                L(parts.elastic));
+      v.require(same_value(damping[k], parts.damping),
+                "lanes: the damping part differs from the scalar kernel's", L(damping[k]),
+                L(parts.damping));
+    }
+    if constexpr (K > 0) {
+      V lf[K];
+      std::memcpy(lf, &lh, sizeof(LH));
+      T after[K];
+      std::memcpy(after, &h1, sizeof(H));
+      for (std::size_t q = 0; q < K; ++q) {
+        T lane[W];
+        lf[q].store(lane);
+        for (std::size_t k = 0; k < W; ++k)
+          v.require(same(lane[k], after[q]), "lanes: the history differs from the scalar kernel's",
+                    L(lane[k]), L(after[q]));
+      }
+    }
+  } else {
+    (void)v, (void)law, (void)d, (void)rate, (void)m, (void)before, (void)parts, (void)h1;
+  }
+}
+
 template <class Law>
 void check_contract(robustness::verdict& v, const Law& law, typename Law::scalar_type d,
                     typename Law::scalar_type rate, typename Law::scalar_type m,
@@ -121,6 +188,7 @@ void check_contract(robustness::verdict& v, const Law& law, typename Law::scalar
   v.require(same(parts.total, parts.elastic + parts.damping),
             "force_parts(): total is not elastic + damping", L(parts.total),
             L(parts.elastic) + L(parts.damping));
+  check_lanes(v, law, d, rate, m, before, parts, h1);
   if (!cohesive::engaged(law, d, before)) {
     v.require(parts.total == T(0) && parts.elastic == T(0) && parts.damping == T(0),
               "not engaged: the force must be 0", L(parts.total), 0);

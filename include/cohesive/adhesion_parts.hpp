@@ -34,6 +34,9 @@
 //   This cohesion has no constant pull-off (it vanishes at δ = 0+): `adhesion()` is 0 and
 //   `overlap_limit()` tells `with_adhesion` where to look for the pull-off of the sum.
 //
+// Kernels written once on a value type V (the scalar, or detail::lanes for the batch drivers):
+// the same operations in the same order in both, so that lanes and scalar give the same bits.
+//
 // Out of domain: the kernels are total. NaN δ gives 0 (not engaged) and resets the history;
 // δ = +inf gives −f_0 (constant pull) or 0 (lens) or −inf (linear). No part has damping.
 #pragma once
@@ -57,9 +60,10 @@ struct pull_with_tail {
   Scalar stiffness;  // k_a
   Scalar range;      // r = f_0/k_a
 
-  /// N_adh(δ), assuming the part acts (δ > −r).
-  COHESIVE_HD Scalar force(Scalar overlap) const noexcept {
-    return overlap >= Scalar(0) ? -pull : -(stiffness * (overlap + range));
+  /// N_adh(δ), assuming the part acts (δ > −r); V the scalar or lanes.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap) const noexcept {
+    return when(V(0) <= overlap, [&] { return V(-pull); }, -(V(stiffness) * (overlap + V(range))));
   }
   /// The work to pull the pair from δ to −r, assuming δ > −r.
   COHESIVE_HD Scalar work(Scalar overlap) const noexcept {
@@ -78,24 +82,27 @@ struct pull_with_tail {
   }
 };
 
-/// The kernels of a stateless part with no damping, from its elastic_force(δ) (CRTP base):
-/// force_parts {N_el, N_el, 0} and both force overloads. Scalar only.
+/// The kernels of a stateless part with no damping, from its adhesive_force(δ) on a value type
+/// (CRTP base): force_parts {N_adh, N_adh, 0} and force, on the scalar or lanes, and the
+/// contract's scalar signatures (scalar_kernels).
 template <class Part, class Scalar>
-struct elastic_only_kernels {
+struct elastic_only_kernels : scalar_kernels<Part, Scalar, stateless_history> {
   using history_type = stateless_history;
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar /*rate*/,
-                                                     Scalar /*mass*/,
-                                                     history_type&) const noexcept {
-    const Scalar el = self().elastic_force(overlap);
-    return {el, el, Scalar(0)};
+  template <class V, std::enable_if_t<is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(const V& overlap, const V& /*rate*/,
+                                                               const V& /*mass*/,
+                                                               history_type&) const noexcept {
+    const V el = self().adhesive_force(overlap);
+    return {el, el, V(0)};
   }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/,
-                           history_type&) const noexcept {
-    return self().elastic_force(overlap);
+  template <class V, std::enable_if_t<is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& /*rate*/, const V& /*mass*/,
+                                      history_type&) const noexcept {
+    return self().adhesive_force(overlap);
   }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar /*rate*/, Scalar /*mass*/) const noexcept {
-    return self().elastic_force(overlap);
-  }
+  using scalar_base = scalar_kernels<Part, Scalar, stateless_history>;
+  using scalar_base::force;
+  using scalar_base::force_parts;
 
  private:
   COHESIVE_HD const Part& self() const noexcept { return static_cast<const Part&>(*this); }
@@ -128,21 +135,34 @@ class reversible_adhesion
   COHESIVE_HD reversible_adhesion(const params& p, detail::unchecked_t) noexcept
       : p_(p), tail_{p.adhesion, p.stiffness, p.adhesion / p.stiffness} {}
 
-  /// Acts on approach: δ > −f_0/k_a (false for NaN).
-  COHESIVE_HD bool engaged(Scalar overlap, const history_type& = {}) const noexcept {
-    return -tail_.range < overlap;
+  /// Acts on approach: δ > −f_0/k_a (false for NaN; a mask for lanes).
+  template <class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap,
+                                           const history_type& = {}) const noexcept {
+    return V(-tail_.range) < overlap;
+  }
+  COHESIVE_HD bool engaged(Scalar overlap, const history_type& h = {}) const noexcept {
+    return engaged<Scalar>(overlap, h);
   }
   /// The grains touch only for δ > 0 (no friction on the tail).
-  COHESIVE_HD bool touching(Scalar overlap, const history_type& = {}) const noexcept {
-    return Scalar(0) < overlap;
+  template <class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE auto touching(const V& overlap,
+                                            const history_type& = {}) const noexcept {
+    return V(0) < overlap;
+  }
+  COHESIVE_HD bool touching(Scalar overlap, const history_type& h = {}) const noexcept {
+    return touching<Scalar>(overlap, h);
   }
 
-  // Scalar kernels only (no lanes: the batch drivers take the scalar path): force and
-  // force_parts from elastic_force (detail::elastic_only_kernels).
+  // Kernels: force and force_parts from adhesive_force (detail::elastic_only_kernels).
 
-  /// N_adh(δ): −f_0, −k_a(δ + r) on the tail, 0 beyond.
+  /// N_adh(δ): −f_0, −k_a(δ + r) on the tail, 0 beyond; V the scalar or lanes.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V adhesive_force(const V& overlap) const noexcept {
+    return detail::when(engaged(overlap), [&] { return tail_.force(overlap); }, V(0));
+  }
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {
-    return engaged(overlap) ? tail_.force(overlap) : Scalar(0);
+    return adhesive_force<Scalar>(overlap);
   }
 
   const params& parameters() const noexcept { return p_; }
@@ -163,10 +183,26 @@ class reversible_adhesion
   detail::pull_with_tail<Scalar> tail_;
 };
 
+/// The irreversible adhesion's state on a value type V: `touched` is 1 once the pair has
+/// touched, until it separates beyond the range; `{}` is a pair that has not touched.
+template <class V>
+struct irreversible_adhesion_history {
+  V touched = V(0);
+};
+
+/// The history where a lane mask holds, {} elsewhere (detail::reset_where_not).
+template <class Mask, class V>
+COHESIVE_HD COHESIVE_INLINE irreversible_adhesion_history<V> keep_history(
+    const Mask& on, const irreversible_adhesion_history<V>& h) noexcept {
+  return {keep(on, h.touched)};
+}
+
 /// The irreversible adhesion: the same force once the pair has touched (δ > 0), held on the
 /// tail until δ ≤ −f_0/k_a; nothing on approach.
 template <class Scalar = double>
-class irreversible_adhesion {
+class irreversible_adhesion
+    : public detail::scalar_kernels<irreversible_adhesion<Scalar>, Scalar,
+                                    irreversible_adhesion_history<Scalar>> {
  public:
   using scalar_type = Scalar;
   struct params {
@@ -175,9 +211,9 @@ class irreversible_adhesion {
   };
   using params_type = params;
   /// `touched` is 1 once the pair has touched, until it separates beyond the range.
-  struct history_type {
-    Scalar touched = Scalar(0);
-  };
+  using history_type = irreversible_adhesion_history<Scalar>;
+  template <class V>
+  using history_of = irreversible_adhesion_history<V>;
 
   static parameter_check check(const params& p) noexcept {
     return detail::pull_with_tail<Scalar>::check("irreversible_adhesion", p.adhesion, p.stiffness);
@@ -191,29 +227,45 @@ class irreversible_adhesion {
   COHESIVE_HD irreversible_adhesion(const params& p, detail::unchecked_t) noexcept
       : p_(p), tail_{p.adhesion, p.stiffness, p.adhesion / p.stiffness} {}
 
-  /// Touched before: δ > −r; else δ > 0.
-  COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
-    return h.touched > Scalar(0) ? -tail_.range < overlap : Scalar(0) < overlap;
+  /// Touched before: δ > −r; else δ > 0 (a mask for lanes).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap,
+                                           const irreversible_adhesion_history<V>& h) const noexcept {
+    const auto held = V(0) < h.touched;
+    return (held && V(-tail_.range) < overlap) || (!held && V(0) < overlap);
   }
-  COHESIVE_HD bool touching(Scalar overlap, const history_type& = {}) const noexcept {
-    return Scalar(0) < overlap;
+  COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
+    return engaged<Scalar>(overlap, h);
+  }
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto touching(const V& overlap,
+                                            const irreversible_adhesion_history<V>&) const noexcept {
+    return V(0) < overlap;
+  }
+  COHESIVE_HD bool touching(Scalar overlap, const history_type& h = {}) const noexcept {
+    return touching<Scalar>(overlap, h);
   }
 
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar /*rate*/,
-                                                     Scalar /*mass*/,
-                                                     history_type& h) const noexcept {
-    if (!engaged(overlap, h)) {
-      h = history_type{};
-      return {Scalar(0), Scalar(0), Scalar(0)};
-    }
-    h.touched = Scalar(1);
-    const Scalar el = tail_.force(overlap);
-    return {el, el, Scalar(0)};
+  /// N_adh(δ) where the part acts (touched set), else 0 (the history reset).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(
+      const V& overlap, const V& /*rate*/, const V& /*mass*/,
+      irreversible_adhesion_history<V>& h) const noexcept {
+    const auto on = engaged(overlap, h);
+    const V el = detail::when(on, [&] { return tail_.force(overlap); }, V(0));
+    h.touched = detail::when(on, [] { return V(1); }, V(0));
+    return {el, el, V(0)};
   }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar rate, Scalar mass,
-                           history_type& h) const noexcept {
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& rate, const V& mass,
+                                      irreversible_adhesion_history<V>& h) const noexcept {
     return force_parts(overlap, rate, mass, h).total;
   }
+  using scalar_base = detail::scalar_kernels<irreversible_adhesion<Scalar>, Scalar,
+                                             irreversible_adhesion_history<Scalar>>;
+  using scalar_base::force;
+  using scalar_base::force_parts;
+
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
     return engaged(overlap, h) ? tail_.force(overlap) : Scalar(0);
   }
@@ -276,32 +328,39 @@ class sjkr_cohesion : public detail::elastic_only_kernels<sjkr_cohesion<Scalar>,
     effective_radius_ = small_ * (large_ / sum_);
   }
 
-  // Scalar kernels only (no lanes: the batch drivers take the scalar path): force and
-  // force_parts from elastic_force (detail::elastic_only_kernels).
+  // Kernels: force and force_parts from adhesive_force (detail::elastic_only_kernels).
 
-  /// −k_coh A(δ) for δ > 0, else 0.
+  /// −k_coh A(δ) for δ > 0, else 0; V the scalar or lanes.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V adhesive_force(const V& overlap) const noexcept {
+    return detail::when(V(0) < overlap,
+                        [&] { return -(V(p_.cohesion_energy_density) * area(overlap)); }, V(0));
+  }
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& = {}) const noexcept {
-    if (!(overlap > Scalar(0))) return Scalar(0);
-    return -(p_.cohesion_energy_density * area(overlap));
+    return adhesive_force<Scalar>(overlap);
   }
 
   /// A(δ) (0 for δ ≤ 0 or NaN). The lens as
   /// (π/4) δ(2(R_i + R_j) − δ)(2 min R − δ)(2 max R − δ)/(R_i + R_j − δ)²: the same product with
   /// each difference of squares factored, so that nothing cancels at small δ, and multiplied in
-  /// an order that cannot overflow where the area is finite.
-  COHESIVE_HD Scalar area(Scalar overlap) const noexcept {
+  /// an order that cannot overflow where the area is finite. V the scalar or lanes.
+  template <class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE V area(const V& overlap) const noexcept {
     const Scalar pi = detail::pi<Scalar>();
-    if (!(overlap > Scalar(0))) return Scalar(0);
-    if (p_.area == sjkr_area::linear) return Scalar(4) * pi * effective_radius_ * overlap;
-    if (!(overlap < Scalar(2) * small_)) return Scalar(0);
-    const Scalar r = sum_ - overlap;
-    // a² = δ (S − δ/2)/r · 2(m − δ/2)(M − δ/2)/r: ratios near 1 first, and halves rather
-    // than doubles, so that nothing overflows where a² is finite (a wall, M near the maximum).
-    const Scalar h = overlap / Scalar(2);
-    const Scalar a2 = (overlap * ((sum_ - h) / r)) *
-                      (Scalar(2) * (small_ - h) * ((large_ - h) / r));
-    return pi * a2;
+    if (p_.area == sjkr_area::linear)
+      return detail::when(
+          V(0) < overlap, [&] { return V(Scalar(4) * pi * effective_radius_) * overlap; }, V(0));
+    return detail::when(V(0) < overlap && overlap < V(Scalar(2) * small_), [&] {
+      const V r = V(sum_) - overlap;
+      // a² = δ (S − δ/2)/r · 2(m − δ/2)(M − δ/2)/r: ratios near 1 first, and halves rather
+      // than doubles, so that nothing overflows where a² is finite (a wall, M near the maximum).
+      const V h = overlap / V(2);
+      const V a2 =
+          (overlap * ((V(sum_) - h) / r)) * (V(2) * (V(small_) - h) * ((V(large_) - h) / r));
+      return V(pi) * a2;
+    }, V(0));
   }
+  COHESIVE_HD Scalar area(Scalar overlap) const noexcept { return area<Scalar>(overlap); }
 
   const params& parameters() const noexcept { return p_; }
   /// No constant pull (0); with_adhesion finds the pull-off of the sum instead.

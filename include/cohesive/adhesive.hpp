@@ -34,8 +34,10 @@
 // (δ = 0): for a part that pulls on approach (reversible_adhesion) the speed far apart is lower,
 // v_∞² = v² − 2 W_tail/m_eff.
 //
-// Kernels: scalar only (no lanes; the batch drivers take the scalar path), noexcept, total:
-// NaN δ gives 0 and resets both histories.
+// Kernels written once on a value type V: on the scalar always, and on detail::lanes wherever
+// both parts have lane kernels (every law and part of this library does), so that the batch
+// drivers run the sum in lanes, bit for bit as the scalar code. noexcept, total: NaN δ gives 0
+// and resets both histories.
 #pragma once
 
 #include <cmath>
@@ -93,10 +95,70 @@ template <class Law>
 struct has_damping_member<Law, std::void_t<decltype(std::declval<const Law&>().damping())>>
     : std::true_type {};
 
+/// A part's history on the value type V: its history_type on the scalar, its history_of<V>
+/// on lanes where it has lane kernels (no `type` otherwise).
+template <class Law, class V, bool = std::is_same<V, typename Law::scalar_type>::value,
+          class = void>
+struct part_history {};
+template <class Law, class V, class X>
+struct part_history<Law, V, true, X> {
+  using type = typename Law::history_type;
+};
+template <class Law, class V>
+struct part_history<Law, V, false, std::void_t<typename Law::template history_of<V>>> {
+  using type = typename Law::template history_of<V>;
+};
+template <class Law, class V>
+using part_history_t = typename part_history<Law, V>::type;
+
+}  // namespace detail
+
+/// The history of a sum: the two parts' histories side by side (on the scalar, or lanes), each
+/// an empty base when stateless. `{}` is a pair not in contact.
+template <class RepulsiveHistory, class AdhesionHistory>
+struct adhesive_history : detail::law_slot<0, RepulsiveHistory>,
+                          detail::law_slot<1, AdhesionHistory> {
+  using repulsive_slot = detail::law_slot<0, RepulsiveHistory>;
+  using adhesion_slot = detail::law_slot<1, AdhesionHistory>;
+  COHESIVE_HD decltype(auto) repulsive() const noexcept { return repulsive_slot::view(); }
+  COHESIVE_HD decltype(auto) adhesion() const noexcept { return adhesion_slot::view(); }
+  /// Each part's history to update (a scratch object for a stateless part).
+  COHESIVE_HD RepulsiveHistory& repulsive_ref(RepulsiveHistory& scratch) noexcept {
+    return repulsive_slot::ref(scratch);
+  }
+  COHESIVE_HD AdhesionHistory& adhesion_ref(AdhesionHistory& scratch) noexcept {
+    return adhesion_slot::ref(scratch);
+  }
+
+  /// The history where a lane mask holds, {} elsewhere (detail::reset_where_not), part by part.
+  template <class Mask>
+  friend COHESIVE_HD COHESIVE_INLINE adhesive_history keep_history(
+      const Mask& on, const adhesive_history& h) noexcept {
+    adhesive_history r{};
+    if constexpr (!std::is_empty<RepulsiveHistory>::value)
+      r.repulsive_slot::value = keep_history(on, h.repulsive_slot::value);
+    if constexpr (!std::is_empty<AdhesionHistory>::value)
+      r.adhesion_slot::value = keep_history(on, h.adhesion_slot::value);
+    return r;
+  }
+};
+
+namespace detail {
+/// The sum's history on V, where both parts have one on V (no `type` otherwise).
+template <class Repulsive, class Adhesion, class V, class = void>
+struct adhesive_history_of {};
+template <class Repulsive, class Adhesion, class V>
+struct adhesive_history_of<Repulsive, Adhesion, V,
+                           std::void_t<part_history_t<Repulsive, V>, part_history_t<Adhesion, V>>> {
+  using type = adhesive_history<part_history_t<Repulsive, V>, part_history_t<Adhesion, V>>;
+};
 }  // namespace detail
 
 template <class Repulsive, class Adhesion>
-class with_adhesion {
+class with_adhesion
+    : public detail::scalar_kernels<
+          with_adhesion<Repulsive, Adhesion>, typename Repulsive::scalar_type,
+          adhesive_history<typename Repulsive::history_type, typename Adhesion::history_type>> {
  public:
   using scalar_type = typename Repulsive::scalar_type;
   using repulsive_type = Repulsive;
@@ -116,13 +178,10 @@ class with_adhesion {
 
   /// Both histories; `{}` is a pair not in contact. Trivially copyable when both are; a
   /// stateless part takes no bytes.
-  struct history_type : detail::law_slot<0, repulsive_history>,
-                        detail::law_slot<1, adhesion_history> {
-    using repulsive_slot = detail::law_slot<0, repulsive_history>;
-    using adhesion_slot = detail::law_slot<1, adhesion_history>;
-    COHESIVE_HD decltype(auto) repulsive() const noexcept { return repulsive_slot::view(); }
-    COHESIVE_HD decltype(auto) adhesion() const noexcept { return adhesion_slot::view(); }
-  };
+  using history_type = adhesive_history<repulsive_history, adhesion_history>;
+  /// Both histories on V (lanes where both parts have lane kernels).
+  template <class V>
+  using history_of = typename detail::adhesive_history_of<Repulsive, Adhesion, V>::type;
 
   static parameter_check check(const params& p) noexcept {
     return detail::first_violation({Repulsive::check(p.repulsive), Adhesion::check(p.adhesion)});
@@ -138,56 +197,65 @@ class with_adhesion {
       adhesion_ = detail::max(adhesion_, largest_tension(adh_.overlap_limit()));
   }
 
-  // ---- kernels (scalar) ----------------------------------------------------------------
+  // ---- kernels ---------------------------------------------------------------------------
 
-  /// Either part acts (each on its own history).
+  /// Either part acts (each on its own history; a mask for lanes).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap,
+                                           const history_of<V>& h) const noexcept {
+    return cohesive::engaged(rep_, overlap, h.repulsive()) ||
+           cohesive::engaged(adh_, overlap, h.adhesion());
+  }
   COHESIVE_HD bool engaged(scalar_type overlap, const history_type& h) const noexcept {
-    return static_cast<bool>(cohesive::engaged(rep_, overlap, rep_view(h))) ||
-           static_cast<bool>(cohesive::engaged(adh_, overlap, adh_view(h)));
+    return engaged<scalar_type>(overlap, h);
   }
   /// Either part says the grains touch.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto touching(const V& overlap,
+                                            const history_of<V>& h) const noexcept {
+    return cohesive::touching(rep_, overlap, h.repulsive()) ||
+           cohesive::touching(adh_, overlap, h.adhesion());
+  }
   COHESIVE_HD bool touching(scalar_type overlap, const history_type& h) const noexcept {
-    return static_cast<bool>(cohesive::touching(rep_, overlap, rep_view(h))) ||
-           static_cast<bool>(cohesive::touching(adh_, overlap, adh_view(h)));
+    return touching<scalar_type>(overlap, h);
   }
 
   /// N = N_rep + N_adh, part by part; 0 and both histories reset where neither part acts.
-  COHESIVE_HD normal_force_parts<scalar_type> force_parts(scalar_type overlap,
-                                                          scalar_type overlap_rate,
-                                                          scalar_type effective_mass,
-                                                          history_type& h) const noexcept {
-    using S = scalar_type;
-    if (!engaged(overlap, h)) {
-      h = history_type{};
-      return {S(0), S(0), S(0)};
-    }
-    repulsive_history rs{};
-    adhesion_history as{};
-    const normal_force_parts<S> r =
-        rep_.force_parts(overlap, overlap_rate, effective_mass, h.repulsive_slot::ref(rs));
-    const normal_force_parts<S> a =
-        adh_.force_parts(overlap, overlap_rate, effective_mass, h.adhesion_slot::ref(as));
-    const S el = r.elastic + a.elastic;
-    const S damp = r.damping + a.damping;
-    return {el + damp, el, damp};
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(const V& overlap,
+                                                               const V& overlap_rate,
+                                                               const V& effective_mass,
+                                                               history_of<V>& h) const noexcept {
+    const auto on = engaged(overlap, h);
+    const normal_force_parts<V> n = detail::when(on, [&] {
+      detail::part_history_t<Repulsive, V> rs{};
+      detail::part_history_t<Adhesion, V> as{};
+      const normal_force_parts<V> r =
+          rep_.force_parts(overlap, overlap_rate, effective_mass, h.repulsive_ref(rs));
+      const normal_force_parts<V> a =
+          adh_.force_parts(overlap, overlap_rate, effective_mass, h.adhesion_ref(as));
+      const V el = r.elastic + a.elastic;
+      const V damp = r.damping + a.damping;
+      return normal_force_parts<V>{el + damp, el, damp};
+    });
+    detail::reset_where_not(on, h);
+    return n;
   }
-  COHESIVE_HD scalar_type force(scalar_type overlap, scalar_type overlap_rate,
-                                scalar_type effective_mass, history_type& h) const noexcept {
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
+                                      const V& effective_mass, history_of<V>& h) const noexcept {
     return force_parts(overlap, overlap_rate, effective_mass, h).total;
   }
-  /// Without a history, for a sum of two stateless parts.
-  template <class H = history_type, std::enable_if_t<std::is_empty<H>::value, int> = 0>
-  COHESIVE_HD scalar_type force(scalar_type overlap, scalar_type overlap_rate,
-                                scalar_type effective_mass) const noexcept {
-    H h{};
-    return force(overlap, overlap_rate, effective_mass, h);
-  }
+  using scalar_base = detail::scalar_kernels<with_adhesion<Repulsive, Adhesion>, scalar_type,
+                                             history_type>;
+  using scalar_base::force;
+  using scalar_base::force_parts;
 
   /// N_el,rep + N_el,adh with history h, without updating it; 0 where the sum does not act.
   COHESIVE_HD scalar_type elastic_force(scalar_type overlap,
                                         const history_type& h = {}) const noexcept {
     if (!engaged(overlap, h)) return scalar_type(0);
-    return rep_.elastic_force(overlap, rep_view(h)) + adh_.elastic_force(overlap, adh_view(h));
+    return rep_.elastic_force(overlap, h.repulsive()) + adh_.elastic_force(overlap, h.adhesion());
   }
 
   // ---- parts and parameters ------------------------------------------------------------
@@ -223,8 +291,8 @@ class with_adhesion {
                              int> = 0>
   scalar_type separation_work(scalar_type overlap, const history_type& h = {}) const noexcept {
     if (!engaged(overlap, h)) return scalar_type(0);
-    return rep_.separation_work(overlap, rep_view(h)) +
-           adh_.separation_work(overlap, adh_view(h));
+    return rep_.separation_work(overlap, h.repulsive()) +
+           adh_.separation_work(overlap, h.adhesion());
   }
 
   /// The velocity unit of critical_velocity's scan for two particles of mass m each: the speed
@@ -245,12 +313,6 @@ class with_adhesion {
   }
 
  private:
-  static COHESIVE_HD decltype(auto) rep_view(const history_type& h) noexcept {
-    return h.history_type::repulsive_slot::view();
-  }
-  static COHESIVE_HD decltype(auto) adh_view(const history_type& h) noexcept {
-    return h.history_type::adhesion_slot::view();
-  }
 
   scalar_type constant_pull() const noexcept { return rep_.adhesion() + adh_.adhesion(); }
 

@@ -5,9 +5,10 @@
 // (detail/lanes.hpp). These drivers instantiate the kernels on lanes where the law or the part
 // has lane kernels, and otherwise call the scalar kernels contact by contact, so that any law
 // and any composition that models the concepts (docs/concepts.md) is accepted:
-//   - lanes: a normal law with `history_of<V>` and `force`/`force_parts` templates on V (the
-//     three laws of Mandal, Nicolas & Pouliquen, PNAS 2020, do), alone or in
-//     contact<Normal, cundall_strack>;
+//   - lanes: a normal law with `history_of<V>` and `force`/`force_parts` templates on V (every
+//     normal law, adhesion part and with_adhesion sum of this library), alone or in
+//     contact<Normal, cundall_strack> or contact<Normal, mindlin> (a radius source with lane
+//     kernels: the Hertz radius, or a law's contact_radius such as JKR's);
 //   - scalar: every other law and composition (viscous_coulomb, rolling, twisting, a law
 //     defined by the user without lane kernels).
 // Why lanes rather than a plain loop: GCC and Clang do not vectorise std::sqrt without
@@ -41,6 +42,7 @@
 #include "dmt_hooke_hysteretic.hpp"
 #include "geometry.hpp"
 #include "jkr_hooke.hpp"
+#include "mindlin.hpp"
 #include "normal_law.hpp"
 #include "tangential.hpp"
 
@@ -250,13 +252,15 @@ struct batch_geometry {
   const Scalar* effective_radius;                       ///< R_eff (rolling, twisting)
 };
 
-/// The histories of n contacts of contact<Normal, cundall_strack> as arrays, read and written:
-/// the normal law's history when it is one scalar (δ_0 of the hysteretic law; nullptr for a
-/// stateless law) and the tangential spring ξ per component. All zero is n fresh contacts.
+/// The histories of n contacts of contact<Normal, cundall_strack> or contact<Normal, mindlin>
+/// as arrays, read and written: the normal law's history when it is one scalar (δ_0 of the
+/// hysteretic law; nullptr for a stateless law), the tangential spring ξ per component, and for
+/// mindlin the contact radius that stored ξ. All zero is n fresh contacts.
 template <class Scalar, int Dim>
 struct batch_contact_history {
   Scalar* normal_history;  ///< the normal law's one-scalar history (δ_0 of dmt_hooke_hysteretic)
   Scalar* spring[Dim];     ///< ξ
+  Scalar* contact_radius = nullptr;  ///< mindlin: the radius a of the step that stored ξ
 };
 
 /// Where the results of n contacts go: force on i, torques on i and j (3 components in 3D, 1 in
@@ -272,47 +276,95 @@ struct batch_contact_result {
 
 namespace detail {
 
+/// The tangential parts of batch_contact_history: a spring–slider, with (mindlin) or without
+/// (cundall_strack) a stored contact radius.
+template <class Tangential>
+struct is_spring_tangential : std::false_type {};
+template <class S, int Dim>
+struct is_spring_tangential<cundall_strack<S, Dim>> : std::true_type {};
+template <class S, int Dim, class Radius>
+struct is_spring_tangential<mindlin<S, Dim, Radius>> : std::true_type {};
+
+template <class Tangential>
+struct is_mindlin : std::false_type {};
+template <class S, int Dim, class Radius>
+struct is_mindlin<mindlin<S, Dim, Radius>> : std::true_type {};
+
+/// Whether a tangential part's step runs in lanes (mindlin: its radius source takes lanes).
+template <class Tangential, class = void>
+struct has_lane_step : std::false_type {};
+template <class S, int Dim>
+struct has_lane_step<cundall_strack<S, Dim>> : std::true_type {};
+template <class S, int Dim, class Radius>
+struct has_lane_step<mindlin<S, Dim, Radius>,
+                     std::void_t<decltype(std::declval<const Radius&>().contact_radius(
+                         std::declval<const lanes<S>&>(), std::declval<const lanes<S>&>()))>>
+    : std::true_type {};
+
 template <class Contact>
 struct is_spring_contact : std::false_type {};
-template <class Normal, class S, int Dim>
-struct is_spring_contact<contact<Normal, cundall_strack<S, Dim>>> : std::true_type {};
+template <class Normal, class Tangential>
+struct is_spring_contact<contact<Normal, Tangential>> : is_spring_tangential<Tangential> {};
 
-/// Whether a contact runs in lanes: contact<Normal, cundall_strack> with a lane normal law.
+/// Whether a contact runs in lanes: contact<Normal, cundall_strack or mindlin> with lane
+/// kernels for the normal law and the tangential step.
 template <class Contact>
 constexpr bool lane_contact = [] {
   if constexpr (is_spring_contact<Contact>::value) {
-    return lane_law<typename Contact::normal_type>;
+    return lane_law<typename Contact::normal_type> &&
+           has_lane_step<typename Contact::tangential_type>::value;
   } else {
     return false;
   }
 }();
 
-/// contact<Normal, cundall_strack>::evaluate on lanes (contact.hpp, steps 1–2): the geometry's
-/// fields in; the histories in and out; the force on i, the torques and N out. Where the law is
-/// not engaged: zeros and fresh histories, whatever the other fields hold. Returns the lanes off
-/// the common path (detail/spring_slider.hpp), for which nothing is valid.
+/// The tangential step of a spring contact on lanes (tangential.hpp, mindlin.hpp); `radius`,
+/// the stored contact radius, is read and written by mindlin only.
+template <class S, int Dim, class V, class Geometry, class Spring, class Force>
+COHESIVE_INLINE mask_of<V> lane_tangential_step(const cundall_strack<S, Dim>& t, const Geometry& g,
+                                                const V& dt, const V& limit, Spring& spring,
+                                                V& /*radius*/, Force& ft) noexcept {
+  return t.step(g.normal, g.tangential_velocity, g.effective_mass, dt, limit, spring, ft);
+}
+template <class S, int Dim, class R, class V, class Geometry, class Spring, class Force>
+COHESIVE_INLINE mask_of<V> lane_tangential_step(const mindlin<S, Dim, R>& t, const Geometry& g,
+                                                const V& dt, const V& limit, Spring& spring,
+                                                V& radius, Force& ft) noexcept {
+  const V a = t.contact_radius(g.overlap, g.effective_radius);
+  return t.step(g.normal, g.tangential_velocity, g.effective_mass, dt, limit, a, spring, radius,
+                ft);
+}
+
+/// contact<Normal, cundall_strack or mindlin>::evaluate on lanes (contact.hpp, steps 1–2):
+/// the geometry's fields in; the histories in and out; the force on i, the torques and N out. Where the law is
+/// not engaged: zeros and fresh histories, whatever the other fields hold; where it is engaged
+/// but the grains do not touch (`touching`: a bridge across a gap), the normal force alone and
+/// a fresh spring. Returns the lanes off the common path (detail/spring_slider.hpp), for which
+/// nothing is valid.
 template <class Contact, int Dim>
 COHESIVE_INLINE mask_of<lanes<typename Contact::scalar_type>> lane_spring_contact(
     const Contact& c, const lanes<typename Contact::scalar_type>& dt,
     const lane_geometry<typename Contact::scalar_type, Dim>& g,
     typename Contact::normal_type::template history_of<lanes<typename Contact::scalar_type>>& hn,
     lanes<typename Contact::scalar_type> (&xi)[Dim],
+    lanes<typename Contact::scalar_type>& stored_radius,
     lanes<typename Contact::scalar_type> (&force)[Dim],
     lanes<typename Contact::scalar_type> (&torque_i)[angular_components<Dim>],
     lanes<typename Contact::scalar_type> (&torque_j)[angular_components<Dim>],
     lanes<typename Contact::scalar_type>& normal_force) noexcept {
   using V = lanes<typename Contact::scalar_type>;
   const auto on = engaged(c.normal(), g.overlap, hn);
+  const auto friction = on && touching(c.normal(), g.overlap, hn);  // (the history before)
   const normal_force_parts<V> n =
       c.normal().force_parts(g.overlap, g.overlap_rate, g.effective_mass, hn);
   const V limit = c.tangential().slider_limit(n.elastic, V(c.normal().adhesion()));
   lane_vector<V, Dim> spring, ft;
   for (int q = 0; q < Dim; ++q) spring[q] = xi[q];
-  const auto rare =
-      c.tangential().step(g.normal, g.tangential_velocity, g.effective_mass, dt, limit, spring, ft);
+  const auto rare = lane_tangential_step(c.tangential(), g, dt, limit, spring, stored_radius, ft);
+  stored_radius = keep(friction, stored_radius);
   for (int q = 0; q < Dim; ++q) {
-    ft[q] = keep(on, ft[q]);
-    xi[q] = keep(on, spring[q]);
+    ft[q] = keep(friction, ft[q]);
+    xi[q] = keep(friction, spring[q]);
     force[q] = keep(on, n.total * g.normal[q]) + ft[q];
   }
   // −a_i n × F_t and −a_j n × F_t (masked: the lanes out of reach may hold NaN arms)
@@ -325,15 +377,15 @@ COHESIVE_INLINE mask_of<lanes<typename Contact::scalar_type>> lane_spring_contac
   add_lever_torques(g.normal, ft, g.arm_i, g.arm_j, ti, tj);
   if constexpr (Dim == 3) {
     for (int q = 0; q < 3; ++q) {
-      torque_i[q] = keep(on, ti[q]);
-      torque_j[q] = keep(on, tj[q]);
+      torque_i[q] = keep(friction, ti[q]);
+      torque_j[q] = keep(friction, tj[q]);
     }
   } else {
-    torque_i[0] = keep(on, ti);
-    torque_j[0] = keep(on, tj);
+    torque_i[0] = keep(friction, ti);
+    torque_j[0] = keep(friction, tj);
   }
   normal_force = keep(on, n.total);
-  return rare && on;
+  return rare && friction;
 }
 
 /// The lanes' results into arrays at index `at`: the spring ξ (the history arrays), the force
@@ -371,6 +423,29 @@ void store_result(const contact_result<Scalar, Dim>& r, Vectors& force, Angulars
   }
 }
 
+/// Mindlin's stored contact radius of contacts i … i + width − 1 (0 without the array, or for
+/// cundall_strack), and its store.
+template <class Contact, class Scalar, int Dim>
+COHESIVE_INLINE lanes<Scalar> load_stored_radius(const batch_contact_history<Scalar, Dim>& h,
+                                                 std::size_t i) noexcept {
+  if constexpr (is_mindlin<typename Contact::tangential_type>::value) {
+    if (h.contact_radius) return lanes<Scalar>::load(h.contact_radius + i);
+  }
+  (void)h;
+  (void)i;
+  return lanes<Scalar>(Scalar(0));
+}
+template <class Contact, class Scalar, int Dim>
+COHESIVE_INLINE void store_stored_radius(const batch_contact_history<Scalar, Dim>& h,
+                                         std::size_t i, const lanes<Scalar>& radius) noexcept {
+  if constexpr (is_mindlin<typename Contact::tangential_type>::value) {
+    if (h.contact_radius) radius.store(h.contact_radius + i);
+  }
+  (void)h;
+  (void)i;
+  (void)radius;
+}
+
 /// The contact's history i from the arrays `h` (one object per contact, or batch_contact_history).
 template <class Contact, class Histories>
 typename Contact::history_type read_contact_history(const Histories& h, std::size_t i) noexcept {
@@ -384,6 +459,8 @@ typename Contact::history_type read_contact_history(const Histories& h, std::siz
     typename Contact::tangential_type::history_type spring_scratch{};
     auto& spring = hist.H::tangential_slot::ref(spring_scratch);
     for (int k = 0; k < Contact::tangential_type::dimension; ++k) spring.spring[k] = h.spring[k][i];
+    if constexpr (is_mindlin<typename Contact::tangential_type>::value)
+      spring.radius = h.contact_radius ? h.contact_radius[i] : S(0);
     typename Normal::history_type normal_scratch{};
     auto& hn = hist.H::normal_slot::ref(normal_scratch);
     S* const fields[1] = {h.normal_history};
@@ -404,6 +481,8 @@ void write_contact_history(const Histories& h, std::size_t i,
     typename Contact::tangential_type::history_type spring_scratch{};
     const auto& spring = hist.H::tangential_slot::ref(spring_scratch);
     for (int k = 0; k < Contact::tangential_type::dimension; ++k) h.spring[k][i] = spring.spring[k];
+    if constexpr (is_mindlin<typename Contact::tangential_type>::value)
+      if (h.contact_radius) h.contact_radius[i] = spring.radius;
     typename Normal::history_type normal_scratch{};
     const auto& hn = hist.H::normal_slot::ref(normal_scratch);
     S* const fields[1] = {h.normal_history};
@@ -477,11 +556,15 @@ COHESIVE_INLINE bool batch_contact_lanes(
   ga.arm_i = V::load(g.arm_i + i);
   ga.arm_j = V::load(g.arm_j + i);
   ga.effective_mass = V::load(g.effective_mass + i);
+  ga.effective_radius = g.effective_radius ? V::load(g.effective_radius + i) : V(0);
+  V radius = load_stored_radius<Contact>(h, i);
   S* const fields[1] = {h.normal_history};
   auto hn = load_history<Normal>(fields, i);
-  if (any(lane_spring_contact(c, dt, ga, hn, xi, force, ti, tj, normal_force))) return false;
+  if (any(lane_spring_contact(c, dt, ga, hn, xi, radius, force, ti, tj, normal_force)))
+    return false;
   store_lanes<Dim>(xi, force, ti, tj, h.spring, out.force, out.torque_i, out.torque_j, i, i);
   normal_force.store(out.normal_force + i);
+  store_stored_radius<Contact>(h, i, radius);
   store_history<Normal>(fields, i, hn);
   return true;
 }
@@ -500,21 +583,27 @@ void batch_evaluate(const Contact& c, std::size_t n,
   for (std::size_t i = 0; i < n; ++i) detail::batch_contact_one(local, i, g, dt, h, out);
 }
 
-/// contact<Normal, cundall_strack>::evaluate over n contacts stored as arrays, with the
-/// histories as arrays too (batch_contact_history): the same steps (contact.hpp 1–2;
-/// tangential.hpp 1–4), in lanes where the normal law has lane kernels:
+/// contact<Normal, cundall_strack> or contact<Normal, mindlin> ::evaluate over n contacts
+/// stored as arrays, with the histories as arrays too (batch_contact_history): the same steps
+/// (contact.hpp 1–2; tangential.hpp 1–4), in lanes where the normal law (and mindlin's radius
+/// source) has lane kernels:
 ///   N = N_el + N_damp;  ξ ← ξ − (ξ·n) n rescaled to |ξ| (0 if ξ ∥ n);  ξ ← ξ + v_t dt;
-///   F_t = −k_t ξ − m_eff γ_t v_t;  on |F_t| > μ F_n,crit: F_t ← μ F_n,crit F_t/|F_t| and
-///   ξ ← ξ min(1, μ F_n,crit/(k_t |ξ|));  force on i N n + F_t, torques −a_i n × F_t, −a_j n × F_t.
-/// Where the law is not engaged: zeros and fresh histories. The arrays may not overlap.
-template <class Normal, int Dim>
-void batch_evaluate(const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c,
-                    std::size_t n, const batch_geometry<typename Normal::scalar_type, Dim>& g,
+///   F_t = −k_t ξ − c_t v_t;  on |F_t| > μ F_n,crit: F_t ← μ F_n,crit F_t/|F_t| and
+///   ξ ← ξ min(1, μ F_n,crit/(k_t |ξ|));  force on i N n + F_t, torques −a_i n × F_t, −a_j n × F_t,
+/// with k_t, c_t = m_eff γ_t (cundall_strack) or 8G*a, m_eff(γ_t + η_t a) (mindlin, a from
+/// this step's overlap; the Hertz radius reads g.effective_radius). Where the law is not
+/// engaged: zeros and fresh histories; where it acts across a gap (`touching` false): the
+/// normal force alone and a fresh spring. The arrays may not overlap.
+template <class Normal, class Tangential, int Dim,
+          std::enable_if_t<detail::is_spring_tangential<Tangential>::value, int> = 0>
+void batch_evaluate(const contact<Normal, Tangential>& c, std::size_t n,
+                    const batch_geometry<typename Normal::scalar_type, Dim>& g,
                     typename Normal::scalar_type dt,
                     const batch_contact_history<typename Normal::scalar_type, Dim>& h,
                     const batch_contact_result<typename Normal::scalar_type, Dim>& out) noexcept {
   static_assert(Dim == 2 || Dim == 3, "contacts are 2D or 3D");
-  using Contact = contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>;
+  static_assert(Tangential::dimension == Dim, "the tangential part was built for another dimension");
+  using Contact = contact<Normal, Tangential>;
   static_assert(detail::history_fields<typename Normal::history_type,
                                        typename Normal::scalar_type> <= 1,
                 "batch_contact_history holds a normal history of one scalar at most; pass "

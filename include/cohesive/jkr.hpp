@@ -200,10 +200,14 @@ class jkr : public detail::scalar_kernels<jkr<Scalar>, Scalar, jkr_history<Scala
   }
 
   /// The contact radius a(δ) = a_c y² on the stable branch (δ ≥ −3^{2/3} δ_c; below it, and for
-  /// NaN, the radius at the end of the branch, a_c 3^{−2/3}).
+  /// NaN, the radius at the end of the branch, a_c 3^{−2/3}). V the scalar or lanes.
+  template <class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE V contact_radius(const V& overlap) const noexcept {
+    const V y = reduced_root(overlap / V(delta_c_));
+    return V(a_c_) * (y * y);
+  }
   COHESIVE_HD Scalar contact_radius(Scalar overlap) const noexcept {
-    const Scalar y = reduced_root(overlap / delta_c_);
-    return a_c_ * (y * y);
+    return contact_radius<Scalar>(overlap);
   }
 
   /// The larger root y ≥ 3^{−1/3} of 3y⁴ − 4y = Δ (Δ = δ/δ_c), the stable branch; 3^{−1/3} for

@@ -45,6 +45,10 @@
 //
 // Friction: `touching` is δ > 0: the bridge pulls across a gap without friction (contact.hpp).
 //
+// Kernels written once on a value type V (the scalar, or detail::lanes for the batch drivers);
+// the sines of Rabinovich's neck term are std::sin lane by lane, so that lanes and scalar give
+// the same bits.
+//
 // Out of domain: the kernels are total. NaN δ gives 0 and resets the history; δ = +inf gives
 // −F(0); a NaN or infinite δ̇ with η > 0 gives a NaN or infinite viscous part, as any dashpot.
 #pragma once
@@ -65,8 +69,23 @@ enum class capillary_model {
   rabinovich,  ///< Rabinovich et al., Langmuir 21 (2005) 10992, Eq. 19, 20, A3
 };
 
+/// The bridge's state on a value type V: `formed` is 1 while the bridge exists; `{}` is a pair
+/// with no bridge.
+template <class V>
+struct liquid_bridge_history {
+  V formed = V(0);
+};
+
+/// The history where a lane mask holds, {} elsewhere (detail::reset_where_not).
+template <class Mask, class V>
+COHESIVE_HD COHESIVE_INLINE liquid_bridge_history<V> keep_history(
+    const Mask& on, const liquid_bridge_history<V>& h) noexcept {
+  return {keep(on, h.formed)};
+}
+
 template <class Scalar = double>
-class liquid_bridge {
+class liquid_bridge
+    : public detail::scalar_kernels<liquid_bridge<Scalar>, Scalar, liquid_bridge_history<Scalar>> {
  public:
   using scalar_type = Scalar;
 
@@ -83,9 +102,9 @@ class liquid_bridge {
   using params_type = params;
 
   /// `formed` is 1 while the bridge exists.
-  struct history_type {
-    Scalar formed = Scalar(0);
-  };
+  using history_type = liquid_bridge_history<Scalar>;
+  template <class V>
+  using history_of = liquid_bridge_history<V>;
 
   static parameter_check check(const params& p) noexcept {
     const char* law = "liquid_bridge";
@@ -149,37 +168,59 @@ class liquid_bridge {
                                 viscosity, r_star, minimum_gap});
   }
 
-  // ---- kernels (scalar) ----------------------------------------------------------------
+  // ---- kernels -------------------------------------------------------------------------
 
-  /// Formed: s < s_c; not formed: δ > 0 (false for NaN).
+  /// Formed: s < s_c; not formed: δ > 0 (false for NaN; a mask for lanes).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap,
+                                           const liquid_bridge_history<V>& h) const noexcept {
+    const auto held = V(0) < h.formed;
+    return (held && V(-rupture_) < overlap) || (!held && V(0) < overlap);
+  }
   COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
-    return h.formed > Scalar(0) ? -rupture_ < overlap : Scalar(0) < overlap;
+    return engaged<Scalar>(overlap, h);
   }
   /// The grains touch only for δ > 0.
-  COHESIVE_HD bool touching(Scalar overlap, const history_type& = {}) const noexcept {
-    return Scalar(0) < overlap;
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto touching(const V& overlap,
+                                            const liquid_bridge_history<V>&) const noexcept {
+    return V(0) < overlap;
+  }
+  COHESIVE_HD bool touching(Scalar overlap, const history_type& h = {}) const noexcept {
+    return touching<Scalar>(overlap, h);
   }
 
   /// −F(s) + 6πηR*² δ̇/max(s, h_min) while the bridge exists (forming it at δ > 0), else 0 and
   /// the history reset.
-  COHESIVE_HD normal_force_parts<Scalar> force_parts(Scalar overlap, Scalar overlap_rate,
-                                                     Scalar /*effective_mass*/,
-                                                     history_type& h) const noexcept {
-    if (!engaged(overlap, h)) {
-      h = history_type{};
-      return {Scalar(0), Scalar(0), Scalar(0)};
-    }
-    h.formed = Scalar(1);
-    const Scalar el = -force_at(overlap);
-    Scalar damp = Scalar(0);
-    if (viscous_ > Scalar(0) && overlap_rate != Scalar(0))
-      damp = viscous_ * overlap_rate / detail::max(-overlap, p_.minimum_gap);
-    return {el + damp, el, damp};
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE normal_force_parts<V> force_parts(
+      const V& overlap, const V& overlap_rate, const V& /*effective_mass*/,
+      liquid_bridge_history<V>& h) const noexcept {
+    using detail::max;
+    const auto on = engaged(overlap, h);
+    const normal_force_parts<V> n = detail::when(on, [&] {
+      const V el = -force_at(overlap);
+      // (no viscous part where η = 0 or δ̇ = 0: never 0·inf)
+      const V damp = viscous_ > Scalar(0)
+                         ? detail::when(!(overlap_rate == V(0)), [&] {
+                             return V(viscous_) * overlap_rate / max(-overlap, V(p_.minimum_gap));
+                           }, V(0))
+                         : V(0);
+      return normal_force_parts<V>{el + damp, el, damp};
+    });
+    h.formed = detail::when(on, [] { return V(1); }, V(0));
+    return n;
   }
-  COHESIVE_HD Scalar force(Scalar overlap, Scalar overlap_rate, Scalar effective_mass,
-                           history_type& h) const noexcept {
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force(const V& overlap, const V& overlap_rate,
+                                      const V& effective_mass,
+                                      liquid_bridge_history<V>& h) const noexcept {
     return force_parts(overlap, overlap_rate, effective_mass, h).total;
   }
+  using scalar_base =
+      detail::scalar_kernels<liquid_bridge<Scalar>, Scalar, liquid_bridge_history<Scalar>>;
+  using scalar_base::force;
+  using scalar_base::force_parts;
   /// −F(s) where the bridge acts with history h, else 0.
   COHESIVE_HD Scalar elastic_force(Scalar overlap, const history_type& h = {}) const noexcept {
     return engaged(overlap, h) ? -force_at(overlap) : Scalar(0);
@@ -282,25 +323,28 @@ class liquid_bridge {
            d.willett_scale > Scalar(0) && a4 < right * right * right * right;
   }
 
-  /// F(s) for s ≥ 0 by the chosen model.
-  COHESIVE_HD Scalar capillary(Scalar s) const noexcept {
+  /// F(s) for s ≥ 0 by the chosen model; V the scalar or lanes.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V capillary(const V& s) const noexcept {
     using std::sin;
     using std::sqrt;
     if (p_.model == capillary_model::willett) {
-      const Scalar x = willett_scale_ * s;
-      return f0_ / (Scalar(1) + x * (Scalar(21) / Scalar(10) + Scalar(10) * x));
+      const V x = V(willett_scale_) * s;
+      return V(f0_) / (V(1) + x * (V(Scalar(21) / Scalar(10)) + V(10) * x));
     }
     // H/(2 d_sp) = H (H + sqrt(H² + c2)) / c2, c2 = 2V/(πR); α = sqrt(2 d_sp/R).
-    const Scalar q = sqrt(s * s + rab_c2_);
-    const Scalar d = rab_c2_ / Scalar(2) / (s + q);
-    const Scalar ratio = s * ((s + q) / rab_c2_);
-    const Scalar alpha = sqrt(Scalar(2) * d / p_.radius);
-    const Scalar neck = Scalar(2) * detail::pi<Scalar>() * p_.radius * p_.surface_tension *
-                        sin(alpha) * sin(p_.contact_angle + alpha);
-    return f0_ / (Scalar(1) + ratio) + neck;
+    const V q = sqrt(s * s + V(rab_c2_));
+    const V d = V(rab_c2_ / Scalar(2)) / (s + q);
+    const V ratio = s * ((s + q) / V(rab_c2_));
+    const V alpha = sqrt(V(2) * d / V(p_.radius));
+    const V neck = V(Scalar(2) * detail::pi<Scalar>() * p_.radius * p_.surface_tension) *
+                   sin(alpha) * sin(V(p_.contact_angle) + alpha);
+    return V(f0_) / (V(1) + ratio) + neck;
   }
-  COHESIVE_HD Scalar force_at(Scalar overlap) const noexcept {
-    return overlap < Scalar(0) ? capillary(-overlap) : contact_force_;
+  /// F at overlap δ: F(−δ) across a gap, F(0) in contact.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V force_at(const V& overlap) const noexcept {
+    return detail::when(overlap < V(0), [&] { return capillary(-overlap); }, V(contact_force_));
   }
 
   params p_;

@@ -46,9 +46,10 @@
 //     LIGGGHTS, the Coulomb slider alone stands for slip.
 //
 // The history is ξ and the contact radius of the step that stored it; `{}` is a fresh contact,
-// reset by `contact` when the contact is lost. Scalar kernels only (no lane `step`: the batch
-// drivers do not take this part). Out of domain: the kernel is total and never traps: a NaN or
-// negative overlap has no Hertz radius (k_t = 0, the dashpot alone acts), δ = +inf gives an
+// reset by `contact` when the contact is lost. The step is written once on a value type V (the
+// scalar, or detail::lanes): batch_evaluate runs contact<Normal, mindlin> in lanes where the
+// normal law and the radius source have lane kernels (batch.hpp). Out of domain: the kernel is
+// total and never traps: a NaN or negative overlap has no Hertz radius (k_t = 0, the dashpot alone acts), δ = +inf gives an
 // infinite stiffness, and NaN velocities or normals give a non-finite force.
 #pragma once
 
@@ -66,10 +67,17 @@ namespace cohesive {
 /// a = sqrt(R* δ), the Hertz contact radius from the pair's geometry (0 for δ ≤ 0 or NaN).
 template <class Scalar = double>
 struct hertz_contact_radius {
-  COHESIVE_HD Scalar contact_radius(Scalar overlap, Scalar effective_radius) const noexcept {
+  /// V the scalar or lanes.
+  template <class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE V contact_radius(const V& overlap,
+                                               const V& effective_radius) const noexcept {
     using std::sqrt;
-    if (!(Scalar(0) < overlap)) return Scalar(0);
-    return sqrt(effective_radius) * sqrt(overlap);  // no overflow of R* δ
+    // sqrt(R*) sqrt(δ): no overflow of R* δ
+    return detail::when(V(0) < overlap, [&] { return sqrt(effective_radius) * sqrt(overlap); },
+                        V(0));
+  }
+  COHESIVE_HD Scalar contact_radius(Scalar overlap, Scalar effective_radius) const noexcept {
+    return contact_radius<Scalar>(overlap, effective_radius);
   }
 };
 
@@ -89,9 +97,15 @@ struct law_contact_radius {
                 "hertz_contact_radius (a = sqrt(R* δ)) instead");
   using scalar_type = typename Law::scalar_type;
   Law law;
-  COHESIVE_HD scalar_type contact_radius(scalar_type overlap,
-                                         scalar_type /*effective_radius*/) const noexcept {
+  /// V the scalar, or lanes where the law's contact_radius takes them.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto contact_radius(const V& overlap, const V& /*effective_radius*/)
+      const noexcept -> decltype(std::declval<const Law&>().contact_radius(overlap)) {
     return law.contact_radius(overlap);
+  }
+  COHESIVE_HD scalar_type contact_radius(scalar_type overlap,
+                                         scalar_type effective_radius) const noexcept {
+    return contact_radius<scalar_type>(overlap, effective_radius);
   }
 };
 
@@ -160,23 +174,36 @@ class mindlin {
   const params& parameters() const noexcept { return p_; }
   const Radius& radius_source() const noexcept { return radius_; }
 
-  /// The contact radius a at overlap δ for a pair of effective radius R*.
-  COHESIVE_HD Scalar contact_radius(Scalar overlap, Scalar effective_radius) const noexcept {
+  /// The contact radius a at overlap δ for a pair of effective radius R* (V the scalar or
+  /// lanes).
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE auto contact_radius(const V& overlap, const V& effective_radius)
+      const noexcept -> decltype(std::declval<const Radius&>().contact_radius(overlap,
+                                                                              effective_radius)) {
     return radius_.contact_radius(overlap, effective_radius);
+  }
+  COHESIVE_HD Scalar contact_radius(Scalar overlap, Scalar effective_radius) const noexcept {
+    return contact_radius<Scalar>(overlap, effective_radius);
   }
   /// k_t = 8 G* a at overlap δ.
   COHESIVE_HD Scalar stiffness(Scalar overlap, Scalar effective_radius) const noexcept {
     return stiffness_of_radius(contact_radius(overlap, effective_radius));
   }
-  /// c_t = m_eff (γ_t + η_t a), the dashpot coefficient [force time/length].
-  COHESIVE_HD Scalar dashpot(Scalar contact_radius_a, Scalar effective_mass) const noexcept {
-    if (p_.damping_per_radius == Scalar(0)) return effective_mass * p_.damping;
+  /// c_t = m_eff (γ_t + η_t a), the dashpot coefficient [force time/length] (V the scalar or
+  /// lanes).
+  template <class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD COHESIVE_INLINE V dashpot(const V& contact_radius_a,
+                                        const V& effective_mass) const noexcept {
+    if (p_.damping_per_radius == Scalar(0)) return effective_mass * V(p_.damping);
     // m_eff (γ_t + η_t a); where γ_t + η_t a overflows, m_eff γ_t + (m_eff η_t) a, which stays
     // finite where c_t is (x − x == 0 tests finiteness in device code too).
-    const Scalar rate = p_.damping + p_.damping_per_radius * contact_radius_a;
-    if (rate - rate == Scalar(0)) return effective_mass * rate;
-    return effective_mass * p_.damping +
-           (effective_mass * p_.damping_per_radius) * contact_radius_a;
+    const V rate = V(p_.damping) + V(p_.damping_per_radius) * contact_radius_a;
+    return detail::when(rate - rate == V(0), [&] { return effective_mass * rate; },
+                        effective_mass * V(p_.damping) +
+                            (effective_mass * V(p_.damping_per_radius)) * contact_radius_a);
+  }
+  COHESIVE_HD Scalar dashpot(Scalar contact_radius_a, Scalar effective_mass) const noexcept {
+    return dashpot<Scalar>(contact_radius_a, effective_mass);
   }
 
   /// Elastic energy held by the spring, ½ k_t |ξ|² with k_t at the radius that stored ξ
@@ -187,9 +214,11 @@ class mindlin {
     return stiffness_of_radius(h.radius) * s2 / Scalar(2);
   }
 
-  /// μ F_n,crit, the slider's limit (coulomb.hpp).
-  COHESIVE_HD Scalar slider_limit(Scalar elastic_normal, Scalar adhesion) const noexcept {
-    return p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
+  /// μ F_n,crit, the slider's limit (coulomb.hpp); V the scalar or lanes.
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V slider_limit(const V& elastic_normal,
+                                             const V& adhesion) const noexcept {
+    return V(p_.friction) * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
   }
 
   /// The tangential force on i; updates ξ and the stored radius. `power`, when asked for,
@@ -202,14 +231,9 @@ class mindlin {
     if constexpr (Power) energy_before = stored_energy(h);
     const Scalar a = contact_radius(g.overlap, g.effective_radius);
     Eigen::Map<vector> spring(h.spring);
-    // LAMMPS mindlin_rescale: on unloading the stretch shrinks with the radius.
-    if (p_.unloading == mindlin_unloading::rescale && a < h.radius) spring *= a / h.radius;
     vector force_on_i;
-    (void)detail::spring_slider_step<Dim>(stiffness_of_radius(a), dashpot(a, g.effective_mass),
-                                          g.normal, g.tangential_velocity, dt,
-                                          slider_limit(elastic_normal, adhesion), spring,
-                                          force_on_i);
-    h.radius = a;
+    (void)step(g.normal, g.tangential_velocity, g.effective_mass, dt,
+               slider_limit(elastic_normal, adhesion), a, spring, h.radius, force_on_i);
     if constexpr (Power) {
       const Scalar energy_after = stored_energy(h);
       *power = -force_on_i.dot(g.tangential_velocity) -
@@ -218,10 +242,34 @@ class mindlin {
     return force_on_i;
   }
 
+  /// One step on a value type V (the scalar, or lanes in the batch drivers), on vectors of V
+  /// (detail::vector_of): this step's contact radius a in; the spring ξ and the radius that
+  /// stored it in and out (ξ ← ξ a/a_prev first where `rescale` and a < a_prev); F_t on i out.
+  /// Then the spring–slider step of detail/spring_slider.hpp with k_t = 8G*a and c_t at a.
+  /// Returns the lanes that left the common path (never set for a scalar).
+  template <class V, class Vector, class Spring>
+  COHESIVE_HD COHESIVE_INLINE detail::mask_of<V> step(const Vector& normal,
+                                                      const Vector& tangential_velocity,
+                                                      const V& effective_mass, const V& dt,
+                                                      const V& limit, const V& radius_now,
+                                                      Spring&& spring, V& stored_radius,
+                                                      Vector& force) const noexcept {
+    // LAMMPS mindlin_rescale: on unloading the stretch shrinks with the radius.
+    if (p_.unloading == mindlin_unloading::rescale)
+      detail::scale_where(radius_now < stored_radius,
+                          [&] { return radius_now / stored_radius; }, spring);
+    const auto rare = detail::spring_slider_step<Dim>(
+        stiffness_of_radius(radius_now), dashpot(radius_now, effective_mass), normal,
+        tangential_velocity, dt, limit, std::forward<Spring>(spring), force);
+    stored_radius = radius_now;
+    return rare;
+  }
+
  private:
   // 8 (G* a): G* a first, so that a huge G* with a small a stays finite where k_t is.
-  COHESIVE_HD Scalar stiffness_of_radius(Scalar a) const noexcept {
-    return Scalar(8) * (p_.shear_modulus * a);
+  template <class V>
+  COHESIVE_HD COHESIVE_INLINE V stiffness_of_radius(const V& a) const noexcept {
+    return V(8) * (V(p_.shear_modulus) * a);
   }
 
   params p_;

@@ -53,6 +53,13 @@ struct is_lanes : std::false_type {};
 template <class Scalar>
 struct is_lanes<lanes<Scalar>> : std::true_type {};
 
+/// Whether V is Scalar or lanes<Scalar>: the value types that a law on Scalar takes in its
+/// kernels written once (so that a double argument to a float law converts to float instead of
+/// instantiating a kernel on double).
+template <class V, class Scalar>
+constexpr bool is_value_of =
+    std::is_same<V, Scalar>::value || std::is_same<V, lanes<Scalar>>::value;
+
 /// The scalar a value type is made of.
 template <class V>
 struct scalar_of {

@@ -139,10 +139,13 @@ COHESIVE_INLINE bool pair_lanes(const Contact& c, const lanes<typename Contact::
     return false;
   V xi[Dim], force[Dim], ti[A], tj[A], normal_force;
   for (int q = 0; q < Dim; ++q) xi[q] = V::load(h.spring[q] + pair);
+  V radius = load_stored_radius<Contact>(h, pair);
   S* const fields[1] = {h.normal_history};
   auto hn = load_history<Normal>(fields, pair);
-  if (any(lane_spring_contact(c, dt, g, hn, xi, force, ti, tj, normal_force))) return false;
+  if (any(lane_spring_contact(c, dt, g, hn, xi, radius, force, ti, tj, normal_force)))
+    return false;
   store_lanes<Dim>(xi, force, ti, tj, h.spring, b.force, b.ti, b.tj, pair, k);
+  store_stored_radius<Contact>(h, pair, radius);
   store_history<Normal>(fields, pair, hn);
   return true;
 }
@@ -209,13 +212,14 @@ void pair_loop(const Contact& shared, std::size_t n, const Index* first, const I
 
 }  // namespace detail
 
-/// A host's pair loop for contact<Normal, cundall_strack> with the histories as arrays by pair
-/// (batch_contact_history): in lanes where the normal law has lane kernels. The index type is
-/// the host's (int for LAMMPS). No array may overlap another, except that the atom arrays are
-/// read and added to in place.
-template <class Normal, int Dim, class Index>
+/// A host's pair loop for contact<Normal, cundall_strack or mindlin> with the histories as
+/// arrays by pair (batch_contact_history): in lanes where the normal law (and mindlin's radius
+/// source) has lane kernels. The index type is the host's (int for LAMMPS). No array may
+/// overlap another, except that the atom arrays are read and added to in place.
+template <class Normal, class Tangential, int Dim, class Index,
+          std::enable_if_t<detail::is_spring_tangential<Tangential>::value, int> = 0>
 void batch_evaluate_pairs(
-    const contact<Normal, cundall_strack<typename Normal::scalar_type, Dim>>& c, std::size_t n,
+    const contact<Normal, Tangential>& c, std::size_t n,
     const Index* first, const Index* second,
     const batch_atoms<typename Normal::scalar_type, Dim>& atoms, typename Normal::scalar_type dt,
     const batch_contact_history<typename Normal::scalar_type, Dim>& h) noexcept {

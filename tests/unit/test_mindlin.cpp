@@ -4,8 +4,10 @@
 // varying k_t) against a hand-written integration of the same rules in long double, in both
 // unloading modes (keep, LAMMPS-style rescale); the power bookkeeping (it telescopes to the work
 // of F_t); whole contacts with dmt_hertz and jkr normal laws (torques, a held JKR contact in
-// tension, the reset on break); the LAMMPS viscoelastic dashpot; validation; float and double.
+// tension, the reset on break); the LAMMPS viscoelastic dashpot; validation; float and double;
+// batch_evaluate in lanes against contact::evaluate (the step written once on a value type).
 #include <catch2/catch.hpp>
+#include <cohesive/batch.hpp>
 #include <cohesive/contact.hpp>
 #include <cohesive/dmt_hertz.hpp>
 #include <cohesive/jkr.hpp>
@@ -14,10 +16,12 @@
 #include <cohesive/mixing.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 using cohesive::contact;
 using cohesive::contact_geometry;
@@ -394,4 +398,129 @@ TEST_CASE("mindlin: non-finite geometry gives a defined result", "[mindlin]") {
   const auto f = part.force(geometry<double>(nan, 1.0), 1e-6, 10.0, 0.0, h);
   CHECK(f.x() == Approx(-0.5 * 3.0));
   CHECK(h.radius == 0);
+}
+
+namespace {
+
+/// batch_evaluate (lanes and a scalar tail) of contact<Normal, Tangential> in 3D against
+/// contact::evaluate, contact by contact, one step at a time (the scalar histories carried into
+/// the arrays): the normal force and history bit for bit, the spring–slider to rounding
+/// (batch.hpp), the stored radius bit for bit. Overlaps walk across touch and, for JKR, the
+/// held region in tension.
+template <class Normal, class Tangential>
+void check_mindlin_batch(const Normal& normal, const Tangential& tangential, double lo, double hi,
+                         double scale, std::uint32_t seed) {
+  using T = typename Normal::scalar_type;
+  using C = contact<Normal, Tangential>;
+  STATIC_REQUIRE(cohesive::detail::lane_contact<C> == cohesive::detail::packet_info<T>::vectorised);
+  const C c(normal, tangential);
+  const T dt = T(1e-4);
+  const std::size_t n = 45;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(lo, hi), w(-1, 1);
+  std::vector<T> nx(n), ny(n), nz(n), d(n), dd(n), vx(n), vy(n), vz(n), ai(n), aj(n), me(n),
+      re(n);
+  std::vector<T> nh(n, T(0)), sx(n, T(0)), sy(n, T(0)), sz(n, T(0)), rad(n, T(0));
+  std::vector<T> fx(n), fy(n), fz(n), tix(n), tiy(n), tiz(n), tjx(n), tjy(n), tjz(n), fn(n);
+  std::vector<typename C::history_type> hist(n);
+  int slipped = 0, stuck = 0, apart = 0, unloaded = 0;
+  for (int step = 0; step < 200; ++step) {
+    for (std::size_t i = 0; i < n; ++i) {
+      // a random normal, a velocity partly along it (the rotation into the plane acts)
+      vec3<T> nn(T(w(rng)), T(w(rng)), T(w(rng)) + T(2));
+      nn.normalize();
+      nx[i] = nn.x(); ny[i] = nn.y(); nz[i] = nn.z();
+      d[i] = step % 10 == 0 || step == 0 ? T(u(rng) * scale) : d[i] + T(0.05 * w(rng) * scale);
+      dd[i] = T(w(rng));
+      const T slide = T(std::pow(10.0, 3.0 * w(rng)));  // from far below to far above the slip
+      vx[i] = slide * T(w(rng)); vy[i] = slide * T(w(rng)); vz[i] = slide * T(w(rng)) * T(0.1);
+      ai[i] = aj[i] = T(0.5);
+      me[i] = T(0.5);
+      re[i] = T(0.25);
+    }
+    cohesive::batch_geometry<T, 3> g{};
+    g.normal[0] = nx.data(); g.normal[1] = ny.data(); g.normal[2] = nz.data();
+    g.overlap = d.data();
+    g.overlap_rate = dd.data();
+    g.tangential_velocity[0] = vx.data(); g.tangential_velocity[1] = vy.data();
+    g.tangential_velocity[2] = vz.data();
+    g.arm_i = ai.data();
+    g.arm_j = aj.data();
+    g.effective_mass = me.data();
+    g.effective_radius = re.data();
+    cohesive::batch_contact_history<T, 3> h{nh.data(), {sx.data(), sy.data(), sz.data()},
+                                            rad.data()};
+    cohesive::batch_contact_result<T, 3> out{{fx.data(), fy.data(), fz.data()},
+                                            {tix.data(), tiy.data(), tiz.data()},
+                                            {tjx.data(), tjy.data(), tjz.data()},
+                                            fn.data()};
+    cohesive::batch_evaluate(c, n, g, dt, h, out);
+    for (std::size_t i = 0; i < n; ++i) {
+      contact_geometry<T, 3> one{};
+      one.normal = vec3<T>(nx[i], ny[i], nz[i]);
+      one.tangential_velocity = vec3<T>(vx[i], vy[i], vz[i]);
+      one.relative_rotation = vec3<T>::Zero();
+      one.overlap = d[i];
+      one.overlap_rate = dd[i];
+      one.arm_i = ai[i];
+      one.arm_j = aj[i];
+      one.effective_mass = me[i];
+      one.effective_radius = re[i];
+      const T radius_before = hist[i].tangential().radius;
+      const auto r = c.evaluate(one, dt, hist[i]);
+      const auto& th = hist[i].tangential();
+      INFO("step " << step << ", contact " << i << ", δ = " << d[i]);
+      CHECK(std::memcmp(&fn[i], &r.normal_force, sizeof(T)) == 0);
+      CHECK(std::memcmp(&rad[i], &th.radius, sizeof(T)) == 0);
+      T spring_len = T(0);
+      for (int k = 0; k < 3; ++k) spring_len += th.spring[k] * th.spring[k];
+      const T kt = T(8) * tangential.parameters().shear_modulus * th.radius;
+      const T tol = T(64) * eps<T>() *
+                    (std::fabs(r.normal_force) + normal.adhesion() + kt * std::sqrt(spring_len) +
+                     r.force.norm());
+      const T f[3] = {fx[i], fy[i], fz[i]}, s[3] = {sx[i], sy[i], sz[i]};
+      for (int k = 0; k < 3; ++k) {
+        CHECK(std::fabs(f[k] - r.force[k]) <= tol);
+        CHECK(std::fabs(s[k] - th.spring[k]) * kt <= tol);
+      }
+      CHECK(std::fabs(tiy[i] - r.torque_i[1]) <= tol);
+      CHECK(std::fabs(tjz[i] - r.torque_j[2]) <= tol);
+      if (th.radius == T(0)) {
+        ++apart;
+      } else {
+        const T ft = (r.force - r.normal_force * one.normal).norm();
+        const T limit = tangential.slider_limit(
+            normal.elastic_force(one.overlap, hist[i].normal()), normal.adhesion());
+        (ft >= limit * (T(1) - T(1e-3)) ? slipped : stuck) += 1;
+        if (th.radius < radius_before) ++unloaded;
+      }
+      // one step compared at a time: the scalar histories into the arrays
+      if constexpr (!std::is_empty<typename Normal::history_type>::value)
+        std::memcpy(&nh[i], &hist[i].normal(), sizeof(T));
+      sx[i] = th.spring[0]; sy[i] = th.spring[1]; sz[i] = th.spring[2];
+      rad[i] = th.radius;
+    }
+  }
+  CHECK(slipped > 300);
+  CHECK(stuck > 300);
+  CHECK(apart > 300);
+  CHECK(unloaded > 300);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("mindlin: batch_evaluate in lanes equals contact::evaluate",
+                   "[mindlin][batch]", float, double) {
+  using T = TestType;
+  // Hertz radius from the geometry, both unloading rules, a dashpot of both kinds
+  const dmt_hertz<T> hertz(T(1e6), T(100), T(3));
+  auto p = plain(T(4e5), T(0.5), T(2));
+  p.damping_per_radius = T(30);
+  check_mindlin_batch(hertz, mindlin<T>(p), -0.3, 1.0, 0.004, 1u);
+  p.unloading = mindlin_unloading::rescale;
+  check_mindlin_batch(hertz, mindlin<T>(p), -0.3, 1.0, 0.004, 2u);
+  // the JKR law's own radius: held in tension down to −δ_c
+  const jkr<T> full = make_jkr<T>();
+  check_mindlin_batch(full, cohesive::mindlin_for<3>(full, p), -1.5, 3.0,
+                      double(full.critical_overlap()), 3u);
 }

@@ -2,10 +2,10 @@
 //
 // A kernel is a template over a value type V that is either the scalar (float, double, long
 // double) or `lanes<Scalar>`, a SIMD packet of Scalar with the few operations the kernels need:
-// arithmetic, an exact square root, comparisons that give a mask, `select`, `min`, `max`. The
-// scalar API instantiates the kernels on Scalar; the batch drivers (batch.hpp, pairs.hpp)
-// instantiate them on lanes<Scalar>. The same expression then runs in both, as Eigen's functors
-// hold `operator()` and `packetOp` side by side.
+// arithmetic, an exact square root, cube roots and sines lane by lane, comparisons that give a
+// mask, `select`, `min`, `max`. The scalar API instantiates the kernels on Scalar; the batch
+// drivers (batch.hpp, pairs.hpp) instantiate them on lanes<Scalar>. The same expression then
+// runs in both, as Eigen's functors hold `operator()` and `packetOp` side by side.
 //
 // The packets are Eigen's (Eigen/src/Core/GenericPacketMath.h: pmul, pcmp_lt, pselect, ...), which
 // map to SSE2, AVX, AVX-512 or NEON as the target allows. These are Eigen internals; this header
@@ -156,7 +156,11 @@ struct lanes {
   friend lanes operator/(const lanes& a, const lanes& b) noexcept {
     return wrap(Eigen::internal::pdiv(a.p, b.p));
   }
-  friend lanes operator-(const lanes& a) noexcept { return wrap(Eigen::internal::pnegate(a.p)); }
+  /// −a as the scalar's negation: the sign bit flipped (Eigen's AVX-512 pnegate is 0 − a, which
+  /// turns −0 into +0 and +0 into +0).
+  friend lanes operator-(const lanes& a) noexcept {
+    return wrap(Eigen::internal::pxor(a.p, Eigen::internal::pset1<packet>(-Scalar(0))));
+  }
   lanes& operator+=(const lanes& b) noexcept { return *this = *this + b; }
   lanes& operator-=(const lanes& b) noexcept { return *this = *this - b; }
   lanes& operator*=(const lanes& b) noexcept { return *this = *this * b; }
@@ -182,6 +186,13 @@ struct lanes {
     Scalar a[width];
     x.store(a);
     for (Scalar& lane : a) lane = std::cbrt(lane);
+    return load(a);
+  }
+  /// std::sin lane by lane (Eigen's psin is a polynomial of a few ulps): the scalar's bits.
+  friend lanes sin(const lanes& x) noexcept {
+    Scalar a[width];
+    x.store(a);
+    for (Scalar& lane : a) lane = std::sin(lane);
     return load(a);
   }
   friend lanes fabs(const lanes& x) noexcept { return wrap(Eigen::internal::pabs(x.p)); }
