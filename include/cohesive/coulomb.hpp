@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "config.hpp"
 #include "math.hpp"
@@ -75,6 +76,21 @@ COHESIVE_HD COHESIVE_INLINE typename Vector::Scalar spring_energy(typename Vecto
   if (sum > square_range<S>::tiny() && sum < square_range<S>::huge()) return k * sum / S(2);
   const S len = stable_norm(v);
   return k * len * len / S(2);
+}
+
+/// The rate of change of a spring's energy ½ k |x|² from x_b to x_a over a step dt (0 for
+/// dt ≤ 0 or NaN): k ((x_a − x_b)/dt)·(x_a/2 + x_b/2), the difference of the two squares
+/// factored, so that it stays finite wherever the rate is, also where |x|² itself overflows
+/// (and without the cancellation of two nearly equal energies). x a scalar or a vector.
+template <class Scalar, class X>
+COHESIVE_HD COHESIVE_INLINE Scalar energy_rate(Scalar k, const X& before, const X& after,
+                                               Scalar dt) noexcept {
+  if (!(dt > Scalar(0))) return Scalar(0);
+  if constexpr (std::is_arithmetic<X>::value) {
+    return k * (((after - before) / dt) * (after / Scalar(2) + before / Scalar(2)));
+  } else {
+    return k * ((after - before) / dt).dot(after / Scalar(2) + before / Scalar(2));
+  }
 }
 
 /// coulomb_cap's rare path (|f|² or f_max² beyond square_range), kept out of line.

@@ -67,17 +67,17 @@ class rolling_sds {
   COHESIVE_HD COHESIVE_INLINE vector force(const contact_geometry<Scalar, Dim>& g, Scalar dt, Scalar elastic_normal,
                            Scalar adhesion, history_type& h, Scalar* power = nullptr) const noexcept {
     const vector v_roll = g.effective_radius * detail::cross(g.relative_rotation, g.normal);
-    Scalar energy_before = Scalar(0);
-    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.displacement));
+    vector before = vector::Zero();
+    if constexpr (Power) before = Eigen::Map<vector>(h.displacement);
     const Scalar f_max =
         p_.friction * detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
     vector force_r;
     (void)detail::spring_slider_step<Dim>(p_.stiffness, p_.damping, g.normal, v_roll, dt, f_max,
                                           Eigen::Map<vector>(h.displacement), force_r);
-    if constexpr (Power) {
-      const Scalar energy_after = detail::spring_energy(p_.stiffness, Eigen::Map<vector>(h.displacement));
-      *power = -force_r.dot(v_roll) - (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
-    }
+    if constexpr (Power)
+      *power = -force_r.dot(v_roll) -
+               detail::energy_rate(p_.stiffness, before, vector(Eigen::Map<vector>(h.displacement)),
+                                   dt);
     return force_r;
   }
 

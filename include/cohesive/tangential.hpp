@@ -89,16 +89,14 @@ class cundall_strack {
                                            Scalar elastic_normal, Scalar adhesion,
                                            history_type& h, Scalar* power = nullptr) const noexcept {
     Eigen::Map<vector> spring(h.spring);
-    Scalar energy_before = Scalar(0);
-    if constexpr (Power) energy_before = detail::spring_energy(p_.stiffness, spring);
+    vector before = vector::Zero();
+    if constexpr (Power) before = spring;
     vector force_on_i;
     (void)step(g.normal, g.tangential_velocity, g.effective_mass, dt,
                slider_limit(elastic_normal, adhesion), spring, force_on_i);
-    if constexpr (Power) {
-      const Scalar energy_after = detail::spring_energy(p_.stiffness, spring);
+    if constexpr (Power)
       *power = -force_on_i.dot(g.tangential_velocity) -
-               (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
-    }
+               detail::energy_rate(p_.stiffness, before, vector(spring), dt);
     return force_on_i;
   }
 

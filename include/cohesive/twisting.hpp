@@ -27,8 +27,7 @@ namespace detail {
 template <class Scalar, bool Power>
 COHESIVE_HD inline Scalar twist_torque(Scalar k, Scalar damp, Scalar limit, Scalar omega, Scalar dt,
                                        Scalar& angle, Scalar* power) noexcept {
-  Scalar energy_before = Scalar(0);
-  if constexpr (Power) energy_before = k * angle * angle / Scalar(2);
+  const Scalar angle_before = angle;
   angle += omega * dt;
   Scalar m = -k * angle - damp * omega;
   using std::fabs;
@@ -39,10 +38,8 @@ COHESIVE_HD inline Scalar twist_torque(Scalar k, Scalar damp, Scalar limit, Scal
     const Scalar spring = k * fabs(angle);
     if (spring > limit) angle *= limit / spring;
   }
-  if constexpr (Power) {
-    const Scalar energy_after = k * angle * angle / Scalar(2);
-    *power = -m * omega - (dt > Scalar(0) ? (energy_after - energy_before) / dt : Scalar(0));
-  }
+  if constexpr (Power) *power = -m * omega - energy_rate(k, angle_before, angle, dt);
+  else (void)angle_before;
   return m;
 }
 }  // namespace detail

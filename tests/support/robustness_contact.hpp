@@ -330,12 +330,23 @@ void check_twist_impl(verdict& v, const char* part, ld phi_b, ld omega, ld omega
   const bool sliding = std::fabs(trial) - trial_tol > limit + limit_tol;
   if (k > 4 * N::tiny()) {  // (a spring stiffness below the normal range may round to 0 in T)
     const ld phi_tol = e * (std::fabs(phi_b) + omega_scale * std::fabs(dt) + std::fabs(phi_t)) + slack / k;
-    ld expected = phi_t;
-    if (sliding && k * std::fabs(phi_t) > limit) expected = phi_t * (limit / (k * std::fabs(phi_t)));
-    if (sticking || sliding)
-      v.require(std::fabs(phi_a - expected) <= phi_tol,
+    // Sliding, the spring is cut to limit/k where k |φ_t| exceeds the limit: the part's limit is
+    // known to limit_tol only (F14: a subnormal limit carries few digits), so the cut angle is
+    // known to limit_tol/k, and where k |φ_t| lies within limit_tol of the limit either rule's
+    // outcome is right.
+    const ld spring = k * std::fabs(phi_t);
+    const bool cut = sliding && spring > limit + limit_tol;
+    const bool ambiguous = sliding && !cut && spring >= limit - limit_tol;
+    const ld expected = cut ? phi_t * (limit / spring) : phi_t;
+    const ld cut_tol = cut ? limit_tol / k : 0;
+    if ((sticking || sliding) && !ambiguous)
+      v.require(std::fabs(phi_a - expected) <= phi_tol + cut_tol,
                 (std::string(part) + ": twist angle in the history is not the rule's").c_str(),
-                phi_a, expected, phi_tol);
+                phi_a, expected, phi_tol + cut_tol);
+    if (ambiguous)
+      v.require(std::fabs(phi_a) + phi_tol >= std::fmax(limit - limit_tol, 0.0L) / k,
+                (std::string(part) + ": twist angle cut below the limit").c_str(), phi_a,
+                (limit - limit_tol) / k, phi_tol);
     v.require(std::fabs(phi_a) <= std::fabs(phi_t) + phi_tol,
               (std::string(part) + ": the twist spring was lengthened beyond its trial").c_str(),
               phi_a, phi_t, phi_tol);

@@ -417,3 +417,34 @@ TEST_CASE("P7, P8: Mindlin's k_t and dashpot finite where they are representable
   REQUIRE(std::isfinite(c));
   CHECK(std::fabs(L(c) / (1e-10L * (1 + 1e300L * 1e10L)) - 1) < 1e-14L);
 }
+
+TEST_CASE("F15: the springs' dissipated power finite where the squares of the stretch overflow",
+          "[robustness]") {
+  // fuzz_contact, composition A: a twist angle of 3e199 over a step of 3e97 (φ² = 1e399
+  // overflows, the rate of ½kφ² is 5e301): the power was ∞ − ∞ = NaN.
+  const cohesive::twisting_sds<double> part(3.3838551470254341, 0.0, 1.0);
+  cohesive::contact_geometry<double, 3> g{};
+  g.normal = cohesive::vector_t<double, 3>(0, 0, 1);
+  g.relative_rotation = cohesive::vector_t<double, 3>(0, 0, -2.2721954963489439e-102);
+  const double dt = 2.975799534478357e97, phi_b = -3.1531079775679723e199;
+  cohesive::twisting_sds<double>::history_type h{phi_b};
+  double power = 0;
+  // a limit above the trial: the spring sticks, φ_a = φ_b + ω dt
+  const double m = part.torque<true>(g, dt, 2e200, 0.0, h, &power);
+  REQUIRE(std::isfinite(power));
+  const ld omega = -2.2721954963489439e-102L, k = 3.3838551470254341L;
+  const ld rate = k * (L(h.angle) - L(phi_b)) / L(dt) * (L(h.angle) + L(phi_b)) / 2;
+  const ld expect = -L(m) * omega - rate;
+  CHECK(std::fabs(L(power) - expect) <= 16 * 2.2e-16L * (std::fabs(L(m) * omega) + std::fabs(rate)));
+
+  // the same for the tangential spring: |ξ| = 1e200 (|ξ|² overflows)
+  const cohesive::cundall_strack<double, 3> slider(2.0, 0.0, 1.0);
+  cohesive::contact_geometry<double, 3> t{};
+  t.normal = cohesive::vector_t<double, 3>(0, 0, 1);
+  t.tangential_velocity = cohesive::vector_t<double, 3>(1e100, 0, 0);
+  t.effective_mass = 1.0;
+  cohesive::cundall_strack<double, 3>::history_type s{{1e200, 0.0, 0.0}};
+  double tangential_power = 0;
+  (void)slider.force<true>(t, 1e90, 1e300, 0.0, s, &tangential_power);  // sticks
+  CHECK(std::isfinite(tangential_power));
+}
