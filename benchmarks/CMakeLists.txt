@@ -4,6 +4,8 @@
 #                  formula, in the same binary (Google Benchmark; docs/performance.md)
 # bench_matrix     the kernel matrix: each law and composition, float/double, 2D/3D, L1 to main
 #                  memory; hand-written, virtual-dispatch and batch variants; roofline ceilings
+# bench_peer_lanes the peer codes' laws (full JKR, Luding, adhesion sums, liquid bridges) and a
+#                  Hertz–Mindlin contact in SIMD lanes against their scalar loops
 # bench_collision  cost of one collision and one critical-velocity search (Google Benchmark)
 # timestep_study   velocity-Verlet time step against restitution and sticking velocity
 # work_precision   collision solver: tolerance and stepper against error and time
@@ -30,6 +32,11 @@ add_executable(bench_matrix bench_matrix.cpp)
 target_link_libraries(bench_matrix PRIVATE cohesive::cohesive cohesive_warnings benchmark::benchmark)
 cohesive_benchmark_flags(bench_matrix)
 
+add_executable(bench_peer_lanes bench_peer_lanes.cpp)
+target_link_libraries(bench_peer_lanes PRIVATE cohesive::cohesive cohesive_warnings
+                      benchmark::benchmark)
+cohesive_benchmark_flags(bench_peer_lanes)
+
 add_executable(precision_study precision_study.cpp)
 target_link_libraries(precision_study PRIVATE cohesive::cohesive cohesive_warnings)
 target_compile_options(precision_study PRIVATE
@@ -52,6 +59,8 @@ endif()
 # Each program runs once at a tiny size in the test suite, so that none can rot.
 if(COHESIVE_BUILD_TESTS)
   add_test(NAME smoke_bench_laws COMMAND bench_laws --benchmark_min_time=0.0001
+           --benchmark_filter=contacts:4096$)
+  add_test(NAME smoke_bench_peer_lanes COMMAND bench_peer_lanes --benchmark_min_time=0.0001
            --benchmark_filter=contacts:4096$)
   add_test(NAME smoke_bench_matrix COMMAND bench_matrix --quick --benchmark_min_time=0.0001
            --benchmark_filter=L1|ceiling/fma)

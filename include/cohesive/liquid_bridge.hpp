@@ -199,7 +199,7 @@ class liquid_bridge
     using detail::max;
     const auto on = engaged(overlap, h);
     const normal_force_parts<V> n = detail::when(on, [&] {
-      const V el = -force_at(overlap);
+      const V el = -force_at(overlap, on);
       // (no viscous part where η = 0 or δ̇ = 0: never 0·inf)
       const V damp = viscous_ > Scalar(0)
                          ? detail::when(!(overlap_rate == V(0)), [&] {
@@ -341,10 +341,20 @@ class liquid_bridge
                    sin(alpha) * sin(V(p_.contact_angle) + alpha);
     return V(f0_) / (V(1) + ratio) + neck;
   }
-  /// F at overlap δ: F(−δ) across a gap, F(0) in contact.
-  template <class V>
-  COHESIVE_HD COHESIVE_INLINE V force_at(const V& overlap) const noexcept {
-    return detail::when(overlap < V(0), [&] { return capillary(-overlap); }, V(contact_force_));
+  /// F at overlap δ: F(−δ) across a gap, F(0) in contact. Lanes of the Rabinovich model compute
+  /// F(s) only where some lane in `active` lies across a gap (its sines cost as much in lanes as
+  /// in the scalar code; Willett's F(s) costs less than the branch); the other lanes' values are
+  /// not used.
+  template <class V, class Mask = bool>
+  COHESIVE_HD COHESIVE_INLINE V force_at(const V& overlap, const Mask& active = true) const noexcept {
+    const auto gap = overlap < V(0);
+    if constexpr (detail::is_lanes<V>::value) {
+      if (p_.model == capillary_model::rabinovich && !any(gap && active))
+        return V(contact_force_);
+    } else {
+      (void)active;
+    }
+    return detail::when(gap, [&] { return capillary(-overlap); }, V(contact_force_));
   }
 
   params p_;
