@@ -79,17 +79,24 @@ COHESIVE_HD COHESIVE_INLINE typename Vector::Scalar spring_energy(typename Vecto
 }
 
 /// The rate of change of a spring's energy ½ k |x|² from x_b to x_a over a step dt (0 for
-/// dt ≤ 0 or NaN): k ((x_a − x_b)/dt)·(x_a/2 + x_b/2), the difference of the two squares
-/// factored, so that it stays finite wherever the rate is, also where |x|² itself overflows
-/// (and without the cancellation of two nearly equal energies). x a scalar or a vector.
+/// dt ≤ 0 or NaN): Σ_i k ((x_a,i − x_b,i)/dt)(x_a,i/2 + x_b,i/2), the difference of the two
+/// squares factored and each term's three factors multiplied in the order that stays in range
+/// (math.hpp's product3), so that it is finite wherever the rate is, also where |x|² or k |x|
+/// overflows (and without the cancellation of two nearly equal energies). x a scalar or a
+/// vector.
 template <class Scalar, class X>
 COHESIVE_HD COHESIVE_INLINE Scalar energy_rate(Scalar k, const X& before, const X& after,
                                                Scalar dt) noexcept {
   if (!(dt > Scalar(0))) return Scalar(0);
+  const auto term = [&](Scalar b, Scalar a) {
+    return product3(k, (a - b) / dt, a / Scalar(2) + b / Scalar(2));
+  };
   if constexpr (std::is_arithmetic<X>::value) {
-    return k * (((after - before) / dt) * (after / Scalar(2) + before / Scalar(2)));
+    return term(before, after);
   } else {
-    return k * ((after - before) / dt).dot(after / Scalar(2) + before / Scalar(2));
+    Scalar sum = Scalar(0);
+    for (int i = 0; i < static_cast<int>(X::RowsAtCompileTime); ++i) sum += term(before[i], after[i]);
+    return sum;
   }
 }
 

@@ -113,6 +113,17 @@ COHESIVE_HD COHESIVE_INLINE typename Vector::Scalar stable_norm(const Vector& v)
 }
 
 /// π in the precision of Scalar.
+/// a b c multiplied largest by smallest first, then by the middle one: finite (and not flushed
+/// to zero) wherever the product is, unless two factors alone leave the range.
+template <class Scalar>
+COHESIVE_HD inline Scalar product3(Scalar a, Scalar b, Scalar c) noexcept {
+  using std::fabs;
+  if (fabs(a) < fabs(b)) { const Scalar t = a; a = b; b = t; }  // |a| ≥ |b|
+  if (fabs(b) < fabs(c)) { const Scalar t = b; b = c; c = t; }  // |b| ≥ |c|
+  if (fabs(a) < fabs(b)) { const Scalar t = a; a = b; b = t; }  // |a| ≥ |b| ≥ |c|
+  return (a * c) * b;
+}
+
 template <class Scalar>
 COHESIVE_HD constexpr Scalar pi() noexcept {
   return static_cast<Scalar>(3.141592653589793238462643383279502884L);

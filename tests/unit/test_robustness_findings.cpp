@@ -437,6 +437,16 @@ TEST_CASE("F15: the springs' dissipated power finite where the squares of the st
   const ld expect = -L(m) * omega - rate;
   CHECK(std::fabs(L(power) - expect) <= 16 * 2.2e-16L * (std::fabs(L(m) * omega) + std::fabs(rate)));
 
+  // and with the stiffness last in the product, k (Δφ/dt)(φ̄) overflowed for a subnormal k:
+  // k = 4.9e-324, ω = −4.3e283, dt = 2.4e-7 (φ_a = −1.06e277), the rate 1.2e237
+  const cohesive::twisting_sds<double> soft(4.9406564584124654e-324, 0.26021858941206333, 1.0);
+  g.relative_rotation = cohesive::vector_t<double, 3>(0, 0, -4.337551856125431e283);
+  cohesive::twisting_sds<double>::history_type z{0.0};
+  double soft_power = 0;
+  (void)soft.torque<true>(g, 2.4490274817707451e-07, 57.568930169432455, 0.0, z, &soft_power);
+  CHECK(std::isfinite(soft_power));
+  CHECK(soft_power > 0);
+
   // the same for the tangential spring: |ξ| = 1e200 (|ξ|² overflows)
   const cohesive::cundall_strack<double, 3> slider(2.0, 0.0, 1.0);
   cohesive::contact_geometry<double, 3> t{};
