@@ -231,8 +231,7 @@ class irreversible_adhesion
   template <class V>
   COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap,
                                            const irreversible_adhesion_history<V>& h) const noexcept {
-    const auto held = V(0) < h.touched;
-    return (held && V(-tail_.range) < overlap) || (!held && V(0) < overlap);
+    return detail::held_contact(h.touched, overlap, V(-tail_.range));
   }
   COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
     return engaged<Scalar>(overlap, h);

@@ -154,8 +154,7 @@ class jkr : public detail::scalar_kernels<jkr<Scalar>, Scalar, jkr_history<Scala
   /// Held: δ above the detachment overlap; not formed: δ > 0 (a mask for lanes).
   template <class V>
   COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap, const jkr_history<V>& h) const noexcept {
-    const auto held = V(0) < h.formed;
-    return (held && V(detachment_overlap()) < overlap) || (!held && V(0) < overlap);
+    return detail::held_contact(h.formed, overlap, V(detachment_overlap()));
   }
 
   /// N = N_el(a) + η_n0 m_eff a δ̇ while engaged (the history set), else 0 (the history reset).

@@ -174,8 +174,7 @@ class liquid_bridge
   template <class V>
   COHESIVE_HD COHESIVE_INLINE auto engaged(const V& overlap,
                                            const liquid_bridge_history<V>& h) const noexcept {
-    const auto held = V(0) < h.formed;
-    return (held && V(-rupture_) < overlap) || (!held && V(0) < overlap);
+    return detail::held_contact(h.formed, overlap, V(-rupture_));
   }
   COHESIVE_HD bool engaged(Scalar overlap, const history_type& h) const noexcept {
     return engaged<Scalar>(overlap, h);

@@ -175,6 +175,17 @@ COHESIVE_HD COHESIVE_INLINE void reset_where_not(const Mask& on, History& h) noe
   }
 }
 
+/// Where a contact that forms at touch and holds beyond it acts: formed (`formed` > 0), down to
+/// δ > release (< 0); not formed, δ > 0 (false for NaN; a mask for lanes). The rule of full
+/// JKR (release −δ_c or −3^{2/3}δ_c), the irreversible adhesion (−f_0/k_a) and the liquid
+/// bridge (the rupture distance).
+template <class V>
+COHESIVE_HD COHESIVE_INLINE auto held_contact(const V& formed, const V& overlap,
+                                              const V& release) noexcept {
+  const auto held = V(0) < formed;
+  return (held && release < overlap) || (!held && V(0) < overlap);
+}
+
 /// The kernel of a law that acts while δ > 0 and keeps a history: N_el = elastic() (which may
 /// move h), the viscous part damping(); zeros and h reset to {} where δ ≤ 0 or NaN.
 template <class V, class History, class Elastic, class Damping>
