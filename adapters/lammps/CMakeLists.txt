@@ -44,11 +44,15 @@ if(COHESIVE_BUILD_TESTS AND COHESIVE_LMP AND COHESIVE_MPIRUN)
              COMMAND bash ${checks}/jkr_lammps.sh ${COHESIVE_LMP} $<TARGET_FILE:jkr_reference> ${work})
     set_tests_properties(lammps_jkr PROPERTIES TIMEOUT 300)
   endif()
+  add_test(NAME lammps_poly_gas
+           COMMAND bash ${checks}/poly_gas.sh ${COHESIVE_LMP} $<TARGET_FILE:lmp_cohesive>
+                   ${COHESIVE_MPIRUN} ${work})
   add_test(NAME lammps_clear
            COMMAND bash ${checks}/clear_loop.sh $<TARGET_FILE:lmp_cohesive> ${work})
   add_test(NAME lammps_block_ranks
            COMMAND bash ${checks}/block_ranks.sh ${COHESIVE_MPIRUN} $<TARGET_FILE:lmp_cohesive> ${work})
   set_tests_properties(lammps_dmt_collision lammps_oblique_collision lammps_block_ranks lammps_clear
+                       lammps_poly_gas
                        PROPERTIES TIMEOUT 120
                        ENVIRONMENT "LSAN_OPTIONS=suppressions=${checks}/lsan.supp:fast_unwind_on_malloc=0")
 elseif(COHESIVE_BUILD_TESTS)

@@ -8,6 +8,11 @@
 // Mixing (types I != J not given by pair_coeff): geometric means, as pair granular's mix_geom,
 // except the DMT modulus, whose rule is exact: E_eff,IJ = 1/((1 − ν_I²)/E_I + (1 − ν_J²)/E_J)
 // (Johnson Eq. 4.22) is the harmonic mean of the self pairs' E_eff = E/(2(1 − ν²)).
+//
+// Each law offers `material` (what a type pair's coefficients make, validated once by
+// `make_material`) and `at_radius(material, R_eff)`, the normal law of one contact (noexcept,
+// unchecked): for cohesive/dmt the law follows each pair's own R_eff (pair_law.hpp), so one
+// atom type may hold a whole size distribution; the Hookean laws do not depend on R_eff.
 #pragma once
 
 #include <array>
@@ -33,14 +38,16 @@ struct jkr_law {
   static constexpr const char* name = "cohesive/jkr";
   static constexpr const char* usage = "kn Nc gamma_n";
   static constexpr int normal_count = 3;
-  static constexpr bool needs_one_radius_per_type = false;
+  using material = normal_type;
   static std::array<double, 3> normalise(const std::array<double, 3>& c) { return c; }
   static std::array<double, 3> mix(const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return geometric_means(a, b);
   }
-  static normal_type make_normal(const std::array<double, 3>& c, double /*radius_i*/,
-                                 double /*radius_j*/) {
+  static material make_material(const std::array<double, 3>& c) {
     return normal_type(c[0], c[1], c[2]);
+  }
+  static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
+    return m;
   }
 };
 
@@ -52,7 +59,7 @@ struct dmt_law {
   static constexpr const char* name = "cohesive/dmt";
   static constexpr const char* usage = "E eta_n0 nu gamma";
   static constexpr int normal_count = 4;
-  static constexpr bool needs_one_radius_per_type = true;
+  using material = normal_type::material;
   /// {E, η_n0, ν, γ} as given -> {E_eff = E/(2(1 − ν²)), η_n0, ν, γ}: the first entry is then
   /// the self pair's effective modulus (validated by effective_modulus).
   static std::array<double, 4> normalise(const std::array<double, 4>& c) {
@@ -64,10 +71,14 @@ struct dmt_law {
     c[2] = 0.5 * (a[2] + b[2]);  // informative only: the modulus already holds ν
     return c;
   }
-  static normal_type make_normal(const std::array<double, 4>& c, double radius_i, double radius_j) {
-    const double r_eff = cohesive::effective_radius(radius_i, radius_j);
-    return normal_type::from_material(c[0], r_eff, cohesive::surface_energy<double>::per_surface(c[3]),
-                                      c[1]);
+  /// {E_eff, γ per surface, η_n0}, validated (the law at a unit radius is checked too).
+  static material make_material(const std::array<double, 4>& c) {
+    const material m{c[0], cohesive::surface_energy<double>::per_surface(c[3]), c[1]};
+    (void)normal_type::from_material(m, 1.0);
+    return m;
+  }
+  static normal_type at_radius(const material& m, double effective_radius) noexcept {
+    return normal_type::at_radius(m, effective_radius);
   }
 };
 
@@ -77,14 +88,16 @@ struct hysteretic_law {
   static constexpr const char* name = "cohesive/hysteretic";
   static constexpr const char* usage = "kn kn_unload Nc gamma_n";
   static constexpr int normal_count = 4;
-  static constexpr bool needs_one_radius_per_type = false;
+  using material = normal_type;
   static std::array<double, 4> normalise(const std::array<double, 4>& c) { return c; }
   static std::array<double, 4> mix(const std::array<double, 4>& a, const std::array<double, 4>& b) {
     return geometric_means(a, b);
   }
-  static normal_type make_normal(const std::array<double, 4>& c, double /*radius_i*/,
-                                 double /*radius_j*/) {
+  static material make_material(const std::array<double, 4>& c) {
     return normal_type(c[0], c[1], c[2], c[3]);
+  }
+  static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
+    return m;
   }
 };
 

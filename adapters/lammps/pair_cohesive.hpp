@@ -4,8 +4,9 @@
 // cohesive::contact<Normal, cohesive::cundall_strack<double, 3>> (contact.hpp): make_geometry
 // (geometry.hpp) from LAMMPS's x, v, omega, radius and rmass, then the library's evaluate; the
 // force on i is the result's force, on j its opposite, the torques are torque_i and torque_j.
-// `Law` supplies the style name, the normal-law parameters read by pair_coeff, their mixing and
-// the normal law of a type pair (laws.hpp). The user-facing page is docs/lammps.md.
+// `Law` supplies the style name, the normal-law parameters read by pair_coeff, their mixing, the
+// material of a type pair and the normal law of one contact from its own R_eff (laws.hpp): one
+// atom type may hold a whole size distribution. The user-facing page is docs/lammps.md.
 //
 // Conventions kept from LAMMPS pair granular: while LAMMPS computes the set-up forces of a run
 // (update->setupflag) the force comes from the stored history, which is neither advanced (the
@@ -61,6 +62,18 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   struct coefficients {
     std::array<double, Law::normal_count> normal{};
     tangential_coefficients tangential{};
+  };
+
+  /// What a type pair's coefficients make, validated once at init_one: the material of the
+  /// normal law (each contact's law follows from it and the contact's R_eff) and the tangential
+  /// part.
+  struct pair_model {
+    typename Law::material normal;
+    tangential_type tangential;
+    /// The normal law of a contact of effective radius R_eff (noexcept, unchecked).
+    contact_type at(double effective_radius) const noexcept {
+      return contact_type(Law::at_radius(normal, effective_radius), tangential);
+    }
   };
 
   static LAMMPS_NS::Pair* creator(LAMMPS_NS::LAMMPS* host) { return new pair_cohesive(host); }
@@ -128,15 +141,18 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     }
     const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
     try {
-      const contact_type c = make_contact(coefficients_[index(i, j)], radius_max_[ui], radius_max_[uj]);
-      contacts_[index(i, j)] = c;
-      contacts_[index(j, i)] = c;
+      const pair_model m = make_model(coefficients_[index(i, j)]);
+      models_[index(i, j)] = m;
+      models_[index(j, i)] = m;
     } catch (const cohesive::invalid_parameter& e) {
       fail(std::string("pair ") + Law::name + ": " + e.what());
     }
-    // The largest radii of the two types, and how far beyond contact the law acts.
-    return radius_max_[ui] + radius_max_[uj] +
-           cohesive::interaction_range(contacts_[index(i, j)]->normal());
+    // The largest radii of the two types, and how far beyond contact the law acts (at the
+    // R_eff of the largest radii).
+    const double r_eff = cohesive::effective_radius(radius_max_[ui], radius_max_[uj]);
+    range_[index(i, j)] = range_[index(j, i)] =
+        r_eff > 0.0 ? cohesive::interaction_range(models_[index(i, j)]->at(r_eff).normal()) : 0.0;
+    return radius_max_[ui] + radius_max_[uj] + range_[index(i, j)];
   }
 
   void compute(int eflag, int vflag) override {
@@ -165,16 +181,18 @@ class pair_cohesive : public LAMMPS_NS::Pair {
         const int j = jlist[jj] & NEIGHMASK;
         double* slot = slots + static_cast<std::size_t>(jj) * history_width;
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        const contact_type& law = *contacts_[index(type[i], type[j])];
+        const std::size_t pair_types = index(type[i], type[j]);
         // Out of the law's reach (the radii plus its range beyond contact): a fresh contact
         // next time. Within it, the law says whether it acts (normal_law.hpp).
-        const double reach = radius[i] + radius[j] + cohesive::interaction_range(law.normal());
+        const double reach = radius[i] + radius[j] + range_[pair_types];
         if (dx * dx + dy * dy + dz * dz >= reach * reach) {
           std::fill(slot, slot + history_width, 0.0);
           continue;
         }
         const cohesive::contact_geometry<double, 3> g = cohesive::make_geometry<3>(
             x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j], rmass[i], rmass[j]);
+        // This pair's law, from its own R_eff (a size distribution within one type).
+        const contact_type law = models_[pair_types]->at(g.effective_radius);
         history_type h;
         std::memcpy(static_cast<void*>(&h), slot, sizeof(history_type));  // trivially copyable
         const bool acting = cohesive::engaged(law.normal(), g.overlap, h.normal());
@@ -205,7 +223,8 @@ class pair_cohesive : public LAMMPS_NS::Pair {
 
   double memory_usage() override {
     return LAMMPS_NS::Pair::memory_usage() +
-           static_cast<double>(contacts_.size() * sizeof(std::optional<contact_type>) +
+           static_cast<double>(models_.size() * sizeof(std::optional<pair_model>) +
+                               range_.size() * sizeof(double) +
                                coefficients_.size() * sizeof(coefficients));
   }
 
@@ -228,7 +247,8 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       for (int j = 0; j <= n; ++j) setflag[i][j] = 0;
     const auto slots = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 1);
     coefficients_.assign(slots, coefficients{});
-    contacts_.assign(slots, std::nullopt);
+    models_.assign(slots, std::nullopt);
+    range_.assign(slots, 0.0);
   }
 
   double number(const char* text) { return LAMMPS_NS::utils::numeric(FLERR, text, false, lmp); }
@@ -255,8 +275,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     }
     try {  // validate now, so that a bad pair_coeff line is reported where it is
       c.normal = Law::normalise(c.normal);
-      (void)Law::make_normal(c.normal, 1.0, 1.0);
-      (void)make_tangential(c.tangential);
+      (void)make_model(c);
     } catch (const cohesive::invalid_parameter& e) {
       fail("pair " + std::string(Law::name) + ": " + e.what());
     }
@@ -279,8 +298,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     return tangential_type(t.stiffness, t.damping, t.friction, t.limit);
   }
 
-  static contact_type make_contact(const coefficients& c, double radius_i, double radius_j) {
-    return contact_type(Law::make_normal(c.normal, radius_i, radius_j), make_tangential(c.tangential));
+  /// Validates (throws cohesive::invalid_parameter naming the field).
+  static pair_model make_model(const coefficients& c) {
+    return pair_model{Law::make_material(c.normal), make_tangential(c.tangential)};
   }
 
   /// −(work to separate from δ to 0) + ½ k_t |ξ|².
@@ -289,25 +309,16 @@ class pair_cohesive : public LAMMPS_NS::Pair {
            law.tangential().stored_energy(h.tangential());
   }
 
-  /// Largest (and, for laws that need it, the only) radius of each type, over all ranks.
+  /// The largest radius of each type, over all ranks (for the cutoff).
   void measure_radii() {
     const int n = atom->ntypes;
     std::vector<double> largest(static_cast<std::size_t>(n + 1), 0.0);
-    std::vector<double> smallest(static_cast<std::size_t>(n + 1), HUGE_VAL);
     for (int i = 0; i < atom->nlocal; ++i) {
       const auto t = static_cast<std::size_t>(atom->type[i]);
       largest[t] = std::max(largest[t], atom->radius[i]);
-      smallest[t] = std::min(smallest[t], atom->radius[i]);
     }
     radius_max_.assign(largest.size(), 0.0);
-    std::vector<double> radius_min(largest.size(), 0.0);
     MPI_Allreduce(largest.data(), radius_max_.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
-    MPI_Allreduce(smallest.data(), radius_min.data(), n + 1, MPI_DOUBLE, MPI_MIN, world);
-    if (Law::needs_one_radius_per_type)
-      for (int t = 1; t <= n; ++t)
-        if (radius_min[static_cast<std::size_t>(t)] < radius_max_[static_cast<std::size_t>(t)])
-          fail("pair " + std::string(Law::name) + " takes its contact radius per atom type: type " +
-               std::to_string(t) + " has more than one radius");
   }
 
   /// Creates (once) and attaches the fix that carries the contact histories.
@@ -336,7 +347,8 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   }
 
   std::vector<coefficients> coefficients_;
-  std::vector<std::optional<contact_type>> contacts_;
+  std::vector<std::optional<pair_model>> models_;
+  std::vector<double> range_;  // per type pair: the law's range beyond contact
   std::vector<double> radius_max_;
   contact_history_fix* history_ = nullptr;
 };

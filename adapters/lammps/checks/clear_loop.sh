@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check (c) of docs/lammps.md: a deck that loops over `clear` (clear_loop.in) runs the cohesive
+# Check (d) of docs/lammps.md: a deck that loops over `clear` (clear_loop.in) runs the cohesive
 # styles in every pass, and every pass, the same deck from the same seed, ends in the same
 # state (its RESULT line, the kinetic energy to 15 digits). Before lmp_cohesive registered the
 # styles again after `clear`, the second pass stopped at "Unrecognized pair style".
