@@ -131,8 +131,11 @@ class twisting_marshall {
     using std::sqrt;
     const Scalar k = p_.stiffness * a2 / Scalar(2);
     const Scalar damp = g.effective_mass * p_.damping * a2 / Scalar(2);
-    const Scalar limit = Scalar(2) / Scalar(3) * p_.friction * sqrt(a2) *
-                         detail::critical_normal_force(p_.limit, elastic_normal, adhesion);
+    // μ_tw F_n,crit = (2/3 μ_t) a F_n,crit, the three factors multiplied largest by smallest
+    // first (finding F16: a huge μ_t a overflowed before a tiny F_n,crit multiplied it)
+    const Scalar limit =
+        detail::product3(Scalar(2) / Scalar(3) * p_.friction, sqrt(a2),
+                         detail::critical_normal_force(p_.limit, elastic_normal, adhesion));
     return detail::twist_torque<Scalar, Power>(k, damp, limit, g.relative_rotation.dot(g.normal),
                                                dt, h.angle, power);
   }

@@ -458,3 +458,26 @@ TEST_CASE("F15: the springs' dissipated power finite where the squares of the st
   (void)slider.force<true>(t, 1e90, 1e300, 0.0, s, &tangential_power);  // sticks
   CHECK(std::isfinite(tangential_power));
 }
+
+TEST_CASE("F16: twisting_marshall's limit (2/3 mu_t) a F_crit finite where it is representable",
+          "[robustness]") {
+  // fuzz_contact, composition B (the campaign after the peer codes' laws): μ_t = 2.3e307,
+  // a = 1.3e123, F_n,crit = 4e-201: (2/3 μ_t) a overflowed before F_n,crit multiplied it, the
+  // limit was +inf and a torque of 3e283 passed a limit of 7.8e228 uncapped.
+  const cohesive::twisting_marshall<double> part(
+      cohesive::cundall_strack<double, 3>::params{0.0171562, 1.2335e-76, 2.28e307});
+  cohesive::contact_geometry<double, 3> g{};
+  g.normal = cohesive::vector_t<double, 3>(0, 0, 1);
+  g.relative_rotation = cohesive::vector_t<double, 3>(0, 0, 7.5448230408694281e116);
+  g.overlap = 1.0312847868794353e121;
+  g.effective_radius = 1.595975747100224e125;
+  g.effective_mass = 0.00038600463975231944;
+  cohesive::twisting_marshall<double>::history_type h{0.0};
+  const double el = 5.0952238427584049e-203, nc = 1.984835460543613e-201;
+  const double m = part.torque(g, 0.0, el, nc, h);
+  const ld limit = 2.0L / 3.0L * 2.28e307L * std::sqrt(L(g.effective_radius) * L(g.overlap)) *
+                   (L(el) + 2 * L(nc));
+  REQUIRE(std::isfinite(m));
+  // the dashpot's 3e283 slides: M = −limit (the sign of the trial), to rounding
+  CHECK(std::fabs(L(m) + limit) <= 1e-14L * limit);
+}
