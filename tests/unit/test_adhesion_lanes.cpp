@@ -81,7 +81,7 @@ void check_lanes_against_scalar(const Law& law, double lo, double hi, double sca
       v[k] = static_cast<S>(rate(rng) * (step % 5 == 0 ? 0 : 1));
       m[k] = S(0.25);
     }
-    if (step % 11 == 0) ov[step % W] = special[(step / 11) % 7];
+    if (step % 11 == 0) ov[static_cast<std::size_t>(step) % W] = special[(step / 11) % 7];
     // the histories into lanes, field by field
     L lane_h{};
     {
