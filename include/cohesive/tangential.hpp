@@ -17,6 +17,8 @@
 // "Coulomb limits"). Damping follows the normal laws' convention: γ_t is a rate, the dashpot force m_eff γ_t v_t.
 // Defaults (docs/contact.md, "Tangential friction"): μ = 0.5 and, for the Hookean laws, k_t = (2/7) k_n, γ_t = γ_n.
 // The history is reset when the contact is lost (δ ≤ 0; done by `contact`).
+// k_t = 0 is allowed (LAMMPS's `linear_history 0 ...`): no spring force, the dashpot and the
+// slider alone; ξ then still records the sliding distance, and is never shortened.
 //
 // viscous_coulomb (LAMMPS `tangential linear_nohistory`): F_t = −min(m_eff γ_t |v_t|, μ F_n,crit)
 // v_t/|v_t|, no history.
@@ -40,7 +42,7 @@ class cundall_strack {
   using vector = vector_t<Scalar, Dim>;
 
   struct params {
-    Scalar stiffness;                 ///< k_t [force/length], > 0
+    Scalar stiffness;                 ///< k_t [force/length], >= 0 (0: no spring, as LAMMPS allows)
     Scalar damping = Scalar(0);       ///< γ_t [1/time], >= 0: dashpot m_eff γ_t v_t
     Scalar friction = Scalar(0.5);    ///< μ, >= 0
     coulomb_limit limit = coulomb_limit::thornton;
@@ -54,7 +56,7 @@ class cundall_strack {
 
   static parameter_check check(const params& p) noexcept {
     return detail::first_violation(
-        {detail::require_positive_finite("cundall_strack", "stiffness", p.stiffness),
+        {detail::require_nonnegative_finite("cundall_strack", "stiffness", p.stiffness),
          detail::require_nonnegative_finite("cundall_strack", "damping", p.damping),
          detail::require_nonnegative_finite("cundall_strack", "friction", p.friction)});
   }

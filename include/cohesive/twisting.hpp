@@ -109,7 +109,7 @@ class twisting_marshall {
   /// name): empty when `p` is valid.
   static parameter_check check(const params& p) noexcept {
     return detail::first_violation(
-        {detail::require_positive_finite("twisting_marshall", "stiffness", p.stiffness),
+        {detail::require_nonnegative_finite("twisting_marshall", "stiffness", p.stiffness),
          detail::require_nonnegative_finite("twisting_marshall", "damping", p.damping),
          detail::require_nonnegative_finite("twisting_marshall", "friction", p.friction)});
   }

@@ -726,3 +726,28 @@ TEST_CASE("evaluate with and without the power breakdown: bit-identical results"
   check_power_overload<2, double>(43);
   check_power_overload<2, float>(44);
 }
+
+TEST_CASE("cundall_strack with k_t = 0: the dashpot and the slider alone, as LAMMPS allows",
+          "[contact][tangential]") {
+  // LAMMPS's `tangential linear_history 0 gamma_t mu`: no spring force; F_t = −m_eff γ_t v_t
+  // capped at μ F_n,crit, whatever ξ records.
+  const cohesive::cundall_strack<double, 3> t(0.0, 2.0, 0.5);
+  CHECK(cohesive::cundall_strack<double, 3>::check({0.0, 2.0, 0.5}).ok());
+  CHECK_FALSE(cohesive::cundall_strack<double, 3>::check({-1.0, 2.0, 0.5}).ok());
+  cohesive::contact_geometry<double, 3> g{};
+  g.normal = cohesive::vector_t<double, 3>(0, 0, 1);
+  g.effective_mass = 0.5;
+  cohesive::cundall_strack<double, 3>::history_type h{};
+  for (const double v : {1e-3, 0.1, 10.0}) {
+    g.tangential_velocity = cohesive::vector_t<double, 3>(v, 0, 0);
+    for (int step = 0; step < 5; ++step) {
+      double power = 0;
+      const auto f = t.force<true>(g, 1e-3, 4.0, 1.0, h, &power);  // μ |N_el + 2N_c| = 3
+      const double expect = -std::min(0.5 * 2.0 * v, 3.0);
+      CHECK(f.x() == Approx(expect).epsilon(1e-15));
+      CHECK(f.y() == 0.0);
+      CHECK(power == Approx(-expect * v).epsilon(1e-15));  // no spring energy: all dissipated
+      CHECK(t.stored_energy(h) == 0.0);
+    }
+  }
+}
