@@ -80,7 +80,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
 
   explicit pair_cohesive(LAMMPS_NS::LAMMPS* host) : LAMMPS_NS::Pair(host) {
     single_enable = 0;
-    restartinfo = 0;
+    restartinfo = 1;  // the coefficients travel in restart files (write_restart below)
     no_virial_fdotr_compute = 1;
     nextra = 1;
     pvector = new double[1];
@@ -219,6 +219,32 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       }
     }
     pvector[0] = contacts;
+  }
+
+  /// The coefficients of every type pair set by pair_coeff, as given (mixed pairs are mixed
+  /// again at init_one), into a restart file: `read_restart` then needs no pair_style or
+  /// pair_coeff. The bytes of `coefficients` (doubles and an enum): a restart file is read by
+  /// the build that wrote it.
+  void write_restart(FILE* fp) override {
+    for (int i = 1; i <= atom->ntypes; ++i)
+      for (int j = i; j <= atom->ntypes; ++j) {
+        std::fwrite(&setflag[i][j], sizeof(int), 1, fp);
+        if (setflag[i][j]) std::fwrite(&coefficients_[index(i, j)], sizeof(coefficients), 1, fp);
+      }
+  }
+  void read_restart(FILE* fp) override {
+    allocate();
+    const bool reader = comm->me == 0;
+    for (int i = 1; i <= atom->ntypes; ++i)
+      for (int j = i; j <= atom->ntypes; ++j) {
+        if (reader) LAMMPS_NS::utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+        if (!setflag[i][j]) continue;
+        coefficients& c = coefficients_[index(i, j)];
+        if (reader) LAMMPS_NS::utils::sfread(FLERR, &c, sizeof(coefficients), 1, fp, nullptr, error);
+        MPI_Bcast(&c, static_cast<int>(sizeof(coefficients)), MPI_BYTE, 0, world);
+        coefficients_[index(j, i)] = c;
+      }
   }
 
   double memory_usage() override {
