@@ -129,6 +129,11 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     neighbor->request(this, instance_me);
     measure_radii();
     attach_history();
+    // A grain of a `fix freeze` group does not move: against it, m_eff is the moving partner's
+    // mass (as LAMMPS's granular styles take it), i.e. the frozen grain's mass is infinite.
+    frozen_groupbit_ = 0;
+    const int ifreeze = modify->find_fix_by_style("^freeze");
+    if (ifreeze >= 0) frozen_groupbit_ = modify->fix[ifreeze]->groupbit;
   }
 
   double init_one(int i, int j) override {
@@ -166,7 +171,11 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     const double* radius = atom->radius;
     const double* rmass = atom->rmass;
     const int* type = atom->type;
+    const int* mask = atom->mask;
     const int nlocal = atom->nlocal;
+    const auto mass_of = [&](int k) {
+      return (mask[k] & frozen_groupbit_) != 0 ? HUGE_VAL : rmass[k];
+    };
     const double dt = update->dt;
     double contacts = 0.0;
     if (history_->aligned_with() != neighbor->lastcall)
@@ -190,7 +199,8 @@ class pair_cohesive : public LAMMPS_NS::Pair {
           continue;
         }
         const cohesive::contact_geometry<double, 3> g = cohesive::make_geometry<3>(
-            x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j], rmass[i], rmass[j]);
+            x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j], mass_of(i),
+            mass_of(j));
         // This pair's law, from its own R_eff (a size distribution within one type).
         const contact_type law = models_[pair_types]->at(g.effective_radius);
         history_type h;
@@ -376,6 +386,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   std::vector<std::optional<pair_model>> models_;
   std::vector<double> range_;  // per type pair: the law's range beyond contact
   std::vector<double> radius_max_;
+  int frozen_groupbit_ = 0;  // the group of `fix freeze`, if any
   contact_history_fix* history_ = nullptr;
 };
 

@@ -30,6 +30,14 @@ rebound=$(awk '!/^#/ { v = $3 } END { printf "%.6f", -v / 0.05 }' dmt_lammps.txt
 echo "LAMMPS granular dmt vs cohesive/dmt: $n samples, max |d sep|/2R = $dx, max |d v1|/v0 = $dv"
 echo "control (gamma read as work of adhesion): max |d sep|/2R = $cx, max |d v1|/v0 = $cv"
 echo "restitution of the LAMMPS run: $rebound"
+# A grain against a frozen one (fix freeze): m_eff is the moving grain's mass in both styles.
+"$lmp"  -in "$deck" -var model lammps   -var frozen yes -var out frozen_lammps.txt   -log none -screen none
+"$ours" -in "$deck" -var model cohesive -var frozen yes -var out frozen_cohesive.txt -log none -screen none
+read -r nf fx fv < <(compare frozen_lammps.txt frozen_cohesive.txt)
+frozen_rebound=$(awk '!/^#/ { v = $3 } END { printf "%.6f", -v / 0.05 }' frozen_lammps.txt)
+echo "frozen partner: $nf samples, max |d sep|/2R = $fx, max |d v1|/v0 = $fv, restitution $frozen_rebound"
 ok=$(awk -v n="$n" -v dx="$dx" -v dv="$dv" -v cv="$cv" -v e="$rebound" \
-  'BEGIN { print (n >= 240 && dx <= 1e-12 && dv <= 1e-12 && cv > 1e-4 && e > 0.1 && e < 0.99) ? 1 : 0 }')
+         -v nf="$nf" -v fx="$fx" -v fv="$fv" -v ef="$frozen_rebound" \
+  'BEGIN { print (n >= 240 && dx <= 1e-12 && dv <= 1e-12 && cv > 1e-4 && e > 0.1 && e < 0.99 &&
+                  nf >= 240 && fx <= 1e-12 && fv <= 1e-12 && ef > 0.1 && ef < 0.99) ? 1 : 0 }')
 [ "$ok" = 1 ] && echo PASS || { echo FAIL; exit 1; }
