@@ -14,7 +14,8 @@
 // times and a run split in two, or continued from a restart file, starts from the same spring;
 // `compute pair` reads the contact count (pvector[0]); the pair energy is the elastic energy,
 // −(separation work of the normal law, from δ to 0) + ½ k_t |ξ|² (not tallied by LAMMPS's
-// granular styles, which report 0).
+// granular styles, which report 0); a grain of a `fix freeze` group has an infinite mass (m_eff
+// is the moving partner's); the coefficients go into restart files.
 // Restrictions (checked): atom_style sphere, `comm_modify vel yes`, `newton off` (history across
 // ranks, contact_history_fix.hpp), atom IDs; not for pair_style hybrid.
 #pragma once
