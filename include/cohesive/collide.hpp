@@ -101,7 +101,7 @@ class collision_run {
   /// that point with the history moved to it, so that no step straddles the switch.
   verdict on_max_overlap(gsl_odeiv2_driver* d) {
     double ye[dim];
-    const double tau = locate(&gs_, tol_, y_prev_, step_, velocity_of, ye);
+    const double tau = locate(&gs_, tol_, y_prev_, step_, velocity_of, ye, false, current_);
     out_.max_overlap = std::max(out_.max_overlap, ye[0] * sys_.length());
     approaching_ = false;
     if (t_captured_ >= 0 && o_.stop_when_captured) return settled_captured(t_prev_ + tau, ye);
@@ -132,7 +132,7 @@ class collision_run {
   /// grazing separation below the resolution and is reported as one.
   verdict on_receding_turn() {
     double ye[dim];
-    const double tau = locate(&gs_, tol_, y_prev_, step_, velocity_of, ye);
+    const double tau = locate(&gs_, tol_, y_prev_, step_, velocity_of, ye, false, current_);
     if (!sys_.engaged(ye)) {
       const double tau0 = locate_release(tau, sys_.let_go_early(ye), ye);
       settle_separated(t_prev_ + tau0, ye);
@@ -167,7 +167,7 @@ class collision_run {
   /// release overlap, or by bisection on `engaged` where the law let go `early`, before it.
   double locate_release(double h, bool early, double* ye) {
     const auto gap = [this](const double* y) { return sys_.release_gap(y); };
-    return locate(&gs_, tol_, y_prev_, h, gap, ye, early);
+    return locate(&gs_, tol_, y_prev_, h, gap, ye, early, current_);
   }
 
   static double velocity_of(const double* y) noexcept { return y[1]; }

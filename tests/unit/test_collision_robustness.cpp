@@ -303,3 +303,29 @@ TEST_CASE("collision robustness: a heavily damped Hertzian pair without adhesion
     CHECK(cohesive::collide(j, 1.0, 1.0).stuck == overdamped);
   }
 }
+
+TEST_CASE("collision robustness: event location in a stiff collision uses the implicit stepper (finding C8)",
+          "[robustness][collision]") {
+  // fuzz_collision: an overdamped Hertzian pair (k_n = 1.1e-6, γ_n = 703, m = 9.6e5) integrated
+  // with rk4imp. Each event inside a step (the turning point, the release) was located by
+  // re-integrating with the explicit rk8pd, which on this stiff system crawled at its
+  // stability limit: over 150 s for one collision. Event location now uses the main
+  // integration's implicit stepper; the collision completes within max_steps and satisfies the
+  // outcome's invariants (a hang would end at ctest's time limit).
+  const cohesive::dmt_hertz<double> law(1.1450428921905841e-06, 0.0, 703.39371963283952);
+  cohesive::collision_options o;
+  o.tolerance = 1e-3;
+  o.stepper = cohesive::ode_stepper::rk4imp;
+  o.max_steps = 3059;
+  o.max_time = 10366.3;
+  o.stop_when_captured = false;
+  o.stiffness_step_limit = 1;
+  const double m = 960993.80157468654, v = 11.245541975846331;
+  const cohesive::collision_outcome r = cohesive::collide(law, m, v, o);
+  robustness::verdict verdict;
+  robustness::check_outcome(verdict, law, m, v, o, r);
+  INFO(verdict.context());
+  CHECK(verdict.ok());
+  CHECK(r.steps <= o.max_steps);
+  CHECK(r.stepper_used == cohesive::ode_stepper::rk4imp);
+}

@@ -132,12 +132,28 @@ class collision_system {
   unsigned long evaluations_ = 0;
 };
 
-/// Re-integrates from y0 over a length tau with an accurate explicit driver.
+/// The stepper that locates events inside a step of `main`: the accurate explicit rk8pd, or, when
+/// the main integration runs an implicit stepper (a stiff collision: an explicit driver would
+/// crawl at its stability limit, finding C8), that stepper.
+inline ode_stepper location_stepper(ode_stepper main) noexcept {
+  switch (main) {
+    case ode_stepper::rk1imp:
+    case ode_stepper::rk2imp:
+    case ode_stepper::rk4imp:
+    case ode_stepper::bsimp:
+    case ode_stepper::msbdf:
+      return main;
+    default:
+      return ode_stepper::rk8pd;
+  }
+}
+
+/// Re-integrates from y0 over a length tau with the event-location driver of `stepper`.
 inline void advance(const gsl_odeiv2_system* gs, double tol, const double* y0, double tau,
-                    double* y) {
+                    double* y, ode_stepper stepper = ode_stepper::rk8pd) {
   for (std::size_t i = 0; i < 2; ++i) y[i] = y0[i];
   if (!(tau > 0)) return;
-  ode_driver d(gs, ode_stepper::rk8pd, std::min(tau, 1e-3), tol);
+  ode_driver d(gs, location_stepper(stepper), std::min(tau, 1e-3), tol);
   double t = 0;
   const int status = gsl_odeiv2_driver_apply(d.get(), &t, tau, y);
   if (status != GSL_SUCCESS) fail("event location failed", status);
@@ -145,13 +161,15 @@ inline void advance(const gsl_odeiv2_system* gs, double tol, const double* y0, d
 
 /// Locates the zero of event(y) inside the last step y0 → y0 + h (event(y0) on the other side)
 /// by Illinois on the step length (bisection when `bisect`); returns the length and the state.
+/// `stepper` is the main integration's (location_stepper picks the driver from it).
 template <class Event>
 double locate(const gsl_odeiv2_system* gs, double tol, const double* y0, double h,
-              Event&& event, double* y_event, bool bisect = false) {
+              Event&& event, double* y_event, bool bisect = false,
+              ode_stepper stepper = ode_stepper::rk8pd) {
   double yb[2], yc[2];
-  advance(gs, tol, y0, h, yb);
+  advance(gs, tol, y0, h, yb, stepper);
   const auto at = [&](double tau) {
-    advance(gs, tol, y0, tau, yc);
+    advance(gs, tol, y0, tau, yc, stepper);
     return event(yc);
   };
   const auto keep = [&](double) noexcept {
