@@ -25,11 +25,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include "paired_timing.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <ctime>
 #include <memory>
 #include <random>
 #include <string>
@@ -273,17 +274,9 @@ void single(benchmark::State& state, law_id id) {
                           static_cast<std::int64_t>(n));
 }
 
-/// CPU time of the calling thread, in seconds.
-double thread_seconds() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-/// Two kernels, alternating within every iteration (the order swapped from one iteration to
-/// the next), each timed on its own with the thread's CPU clock over blocks of >= 2^18 contact
-/// evaluations: both see the same machine load, so their ratio is robust on a shared machine.
-/// Counters: library_ns and reference_ns per contact, ratio = library / reference.
+/// Two kernels, alternating within every iteration (paired_timing.hpp): both see the same
+/// machine load, so their ratio is robust on a shared machine. Counters: library_ns and
+/// reference_ns per contact, ratio = library / reference.
 template <class Library, class Reference, class S>
 void paired(benchmark::State& state, law_id id) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
@@ -292,31 +285,13 @@ void paired(benchmark::State& state, law_id id) {
   void* reference_history = c.template fresh_history<typename Reference::history>(1);
   const Library library{};
   const Reference reference{};
-  const std::size_t passes = std::max<std::size_t>(1, (std::size_t(1) << 18) / n);
-  double library_time = 0, reference_time = 0;
-  std::size_t library_step = 0, reference_step = 0;
-  bool library_first = true;
-  auto run = [&](auto kernel, void* history, std::size_t& step, double& total) {
-    const double start = thread_seconds();
-    for (std::size_t p = 0; p < passes; ++p) sweep(kernel, c, step++, history);
-    total += thread_seconds() - start;
-  };
-  for (auto _ : state) {
-    if (library_first) {
-      run(library, library_history, library_step, library_time);
-      run(reference, reference_history, reference_step, reference_time);
-    } else {
-      run(reference, reference_history, reference_step, reference_time);
-      run(library, library_history, library_step, library_time);
-    }
-    library_first = !library_first;
-  }
-  const double evaluations = static_cast<double>(state.iterations()) *
-                             static_cast<double>(passes) * static_cast<double>(n);
-  state.counters["library_ns"] = 1e9 * library_time / evaluations;
-  state.counters["reference_ns"] = 1e9 * reference_time / evaluations;
-  state.counters["ratio"] = library_time / reference_time;
-  state.SetItemsProcessed(static_cast<std::int64_t>(2 * evaluations));
+  const paired_timing::times t = paired_timing::alternate(
+      state, n, [&](std::size_t step) { sweep(library, c, step, library_history); },
+      [&](std::size_t step) { sweep(reference, c, step, reference_history); });
+  state.counters["library_ns"] = 1e9 * t.first / t.evaluations;
+  state.counters["reference_ns"] = 1e9 * t.second / t.evaluations;
+  state.counters["ratio"] = t.first / t.second;
+  state.SetItemsProcessed(static_cast<std::int64_t>(2 * t.evaluations));
 }
 
 template <class S>

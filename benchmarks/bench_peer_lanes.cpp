@@ -27,22 +27,17 @@
 
 #include <benchmark/benchmark.h>
 
+#include "paired_timing.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <ctime>
 #include <random>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace {
-
-double thread_seconds() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 /// The arrays of n contacts of a normal law: two overlap arrays (two steps), rates, masses,
 /// forces, and a history array per variant.
@@ -93,35 +88,14 @@ void batch_pass(const Law& law, normal_data<Law>& c, std::size_t step) {
   benchmark::ClobberMemory();
 }
 
-/// Runs `scalar` and `batch` alternately (order swapped every iteration), each over blocks of
-/// ≥ 2^18 evaluations; counters per contact and their ratio.
+/// `scalar` and `batch` alternately (paired_timing.hpp); counters per contact and their ratio.
 template <class Scalar, class Batch>
 void paired(benchmark::State& state, std::size_t n, Scalar&& scalar, Batch&& batch) {
-  const std::size_t passes = std::max<std::size_t>(1, (std::size_t(1) << 18) / n);
-  double scalar_time = 0, batch_time = 0;
-  std::size_t step_s = 0, step_b = 0;
-  bool scalar_first = true;
-  const auto run = [&](auto& f, std::size_t& step, double& total) {
-    const double start = thread_seconds();
-    for (std::size_t p = 0; p < passes; ++p) f(step++);
-    total += thread_seconds() - start;
-  };
-  for (auto _ : state) {
-    if (scalar_first) {
-      run(scalar, step_s, scalar_time);
-      run(batch, step_b, batch_time);
-    } else {
-      run(batch, step_b, batch_time);
-      run(scalar, step_s, scalar_time);
-    }
-    scalar_first = !scalar_first;
-  }
-  const double evaluations = static_cast<double>(state.iterations()) *
-                             static_cast<double>(passes) * static_cast<double>(n);
-  state.counters["scalar_ns"] = 1e9 * scalar_time / evaluations;
-  state.counters["batch_ns"] = 1e9 * batch_time / evaluations;
-  state.counters["speedup"] = scalar_time / batch_time;
-  state.SetItemsProcessed(static_cast<std::int64_t>(2 * evaluations));
+  const paired_timing::times t = paired_timing::alternate(state, n, scalar, batch);
+  state.counters["scalar_ns"] = 1e9 * t.first / t.evaluations;
+  state.counters["batch_ns"] = 1e9 * t.second / t.evaluations;
+  state.counters["speedup"] = t.first / t.second;
+  state.SetItemsProcessed(static_cast<std::int64_t>(2 * t.evaluations));
 }
 
 template <class Law>
