@@ -21,6 +21,7 @@ contact_history_fix::contact_history_fix(LAMMPS_NS::LAMMPS* host, int narg, char
   create_attribute = 1;
   maxexchange_dynamic = 1;
   maxexchange = 1;
+  comm_reverse = 1;  // (newton on: variable-size reverse communication, pack_reverse_comm_size)
   grow_arrays(atom->nmax);
   atom->add_callback(LAMMPS_NS::Atom::GROW);
   atom->add_callback(LAMMPS_NS::Atom::RESTART);
@@ -46,17 +47,19 @@ int contact_history_fix::setmask() {
 void contact_history_fix::init() {
   if (atom->tag_enable == 0)
     error->all(FLERR, std::string("fix cohesive/history needs atom IDs"));
-  if (force->newton_pair)
-    error->all(FLERR, std::string("the cohesive/* pair styles need 'newton off' (their contact "
-                                  "history is kept by both ranks of a pair across ranks)"));
   if (pair_ == nullptr)
     error->all(FLERR, std::string("fix cohesive/history is created by a cohesive/* pair style"));
-  // Like FixNeighHistory: a fix that migrates atoms in its pre_exchange must come after this one.
+  newton_ = force->newton_pair != 0;
+  // Like FixNeighHistory: the histories are filed with their atoms in pre_exchange, which must
+  // see the atoms (owned and ghost) the neighbour list was built with: a fix that adds,
+  // deletes or migrates atoms in its pre_exchange (fix pour, fix deposit, fix evaporate, fix
+  // balance) must come after this one, i.e. be defined after the pair style.
   for (int k = 0; k < modify->nfix; ++k) {
     if (modify->fix[k] == this) break;
-    if (modify->fix[k]->pre_exchange_migrate)
-      error->all(FLERR, std::string("fix cohesive/history comes after a fix that migrates atoms "
-                                    "in pre_exchange"));
+    if ((modify->fmask[k] & LAMMPS_NS::FixConst::PRE_EXCHANGE) != 0)
+      error->all(FLERR, std::string("fix ") + modify->fix[k]->id + " (" + modify->fix[k]->style +
+                            ") acts in pre_exchange before fix cohesive/history: define it "
+                            "after the cohesive pair style");
   }
 }
 
@@ -72,8 +75,11 @@ void contact_history_fix::pre_exchange() {
   const LAMMPS_NS::NeighList* list = pair_->list;
   const LAMMPS_NS::tagint* tag = atom->tag;
   const int nlocal = atom->nlocal;
-  for (int i = 0; i < std::max(nlocal, nlocal_neigh_); ++i) partners_[as_size(i)].clear();
-  std::size_t most = 0;
+  // newton off: a pair (i, j) with a ghost j is in the lists of both ranks, each files it with
+  // its own atom. newton on: it is in one list only, which files it with i and with the ghost
+  // j; the reverse communication then hands the ghosts' entries to the ranks that own them.
+  const int filed = newton_ ? nall_neigh_ : nlocal_neigh_;
+  for (int i = 0; i < std::max({nlocal, nlocal_neigh_, filed}); ++i) partners_[as_size(i)].clear();
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
@@ -83,17 +89,52 @@ void contact_history_fix::pre_exchange() {
       if (std::all_of(h, h + width_, [](double x) { return x == 0.0; })) continue;
       const int j = jlist[jj] & NEIGHMASK;
       add_partner(i, static_cast<double>(tag[j]), h, false);
-      if (j < nlocal_neigh_) add_partner(j, static_cast<double>(tag[i]), h, true);
+      if (j < filed) add_partner(j, static_cast<double>(tag[i]), h, true);
     }
   }
+  if (newton_) {
+    comm->reverse_comm_fix_variable(this);
+    for (int i = nlocal_neigh_; i < nall_neigh_; ++i) partners_[as_size(i)].clear();
+  }
+  std::size_t most = 0;
   for (int i = 0; i < nlocal_neigh_; ++i) most = std::max(most, partner_count(i));
   maxexchange = 1 + as_int(most * entry_size());
+}
+
+// The reverse communication of newton on: the entries filed with ghost atoms first … first + n
+// − 1, each as its count then its entries, appended to the owners' lists.
+int contact_history_fix::pack_reverse_comm_size(int n, int first) {
+  std::size_t size = 0;
+  for (int i = first; i < first + n; ++i) size += 1 + partners_[as_size(i)].size();
+  return as_int(size);
+}
+
+int contact_history_fix::pack_reverse_comm(int n, int first, double* buf) {
+  std::size_t m = 0;
+  for (int i = first; i < first + n; ++i) {
+    const std::vector<double>& list = partners_[as_size(i)];
+    buf[m++] = static_cast<double>(partner_count(i));
+    std::copy(list.begin(), list.end(), buf + m);
+    m += list.size();
+  }
+  return as_int(m);
+}
+
+void contact_history_fix::unpack_reverse_comm(int n, int* owners, double* buf) {
+  std::size_t m = 0;
+  for (int k = 0; k < n; ++k) {
+    const std::size_t count = static_cast<std::size_t>(buf[m++]) * entry_size();
+    std::vector<double>& list = partners_[as_size(owners[k])];
+    list.insert(list.end(), buf + m, buf + m + count);
+    m += count;
+  }
 }
 
 void contact_history_fix::post_neighbor() {
   const LAMMPS_NS::NeighList* list = pair_->list;
   const LAMMPS_NS::tagint* tag = atom->tag;
   nlocal_neigh_ = atom->nlocal;
+  nall_neigh_ = atom->nlocal + atom->nghost;
   aligned_with_ = neighbor->lastcall;
   offset_.assign(as_size(nlocal_neigh_), 0);
   std::size_t total = 0;

@@ -17,9 +17,13 @@
 // Reversal: value k of the history of (j, i) is reversal[k] times that of (i, j) (−1 for a
 // tangential spring, which points the other way, +1 for a scalar such as the hysteretic δ_0).
 //
-// Newton's third law for pairs must be off (`newton off`): a pair whose j is a ghost is then
-// in the lists of both ranks that own i and j, each rank integrates the same history for its own
-// atom, and no reverse communication of histories is needed (FixNeighHistory's newton-off path).
+// newton off: a pair whose j is a ghost is in the lists of both ranks that own i and j, each
+// rank integrates the same history for its own atom, and no communication of histories is
+// needed. newton on: such a pair is in one rank's list only; pre_exchange files its history with
+// i and with the ghost j, and a reverse communication (variable size, as FixNeighHistory's
+// pre_exchange_newton) appends the ghosts' entries to the lists of the ranks that own them.
+// A fix that adds, deletes or migrates atoms in pre_exchange (fix pour, deposit, balance) must
+// come after this one in the fix list (checked at init): this fix is created with the pair style.
 // A periodic box must be wider than twice the pair cutoff, so that i never meets two images of
 // the same partner (the partner is identified by its tag alone).
 #pragma once
@@ -58,6 +62,9 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   void copy_arrays(int i, int j, int delflag) override;
   void set_arrays(int i) override;
   int pack_exchange(int i, double* buf) override;
+  int pack_reverse_comm_size(int n, int first) override;
+  int pack_reverse_comm(int n, int first, double* buf) override;
+  void unpack_reverse_comm(int n, int* owners, double* buf) override;
   int unpack_exchange(int nlocal, double* buf) override;
   int pack_restart(int i, double* buf) override;
   void unpack_restart(int nlocal, int nth) override;
@@ -80,6 +87,8 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   std::vector<double> values_;                 // per neighbour-list entry: W values
   std::vector<std::size_t> offset_;            // per local atom: first slot in values_
   int nlocal_neigh_ = 0;                       // atom->nlocal when the list was built
+  int nall_neigh_ = 0;                         // owned + ghost atoms then
+  bool newton_ = false;                        // newton on for pairs
   LAMMPS_NS::bigint aligned_with_ = -1;        // neighbor->lastcall at post_neighbor
 };
 

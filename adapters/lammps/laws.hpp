@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cmath>
+#include <tuple>
 
 #include "cohesive/dmt_hertz.hpp"
 #include "cohesive/dmt_hooke_hysteretic.hpp"
@@ -100,5 +101,9 @@ struct hysteretic_law {
     return m;
   }
 };
+
+/// Every law above, in the order the styles are registered (register_styles.cpp); the pair
+/// styles and fix cohesive/wall are made for each.
+using all_laws = std::tuple<jkr_law, dmt_law, hysteretic_law>;
 
 }  // namespace cohesive_lammps

@@ -16,8 +16,8 @@
 // −(separation work of the normal law, from δ to 0) + ½ k_t |ξ|² (not tallied by LAMMPS's
 // granular styles, which report 0); a grain of a `fix freeze` group has an infinite mass (m_eff
 // is the moving partner's); the coefficients go into restart files.
-// Restrictions (checked): atom_style sphere, `comm_modify vel yes`, `newton off` (history across
-// ranks, contact_history_fix.hpp), atom IDs; not for pair_style hybrid.
+// Restrictions (checked): atom_style sphere, `comm_modify vel yes`, atom IDs; `newton on` and
+// `off` both work (the history across ranks: contact_history_fix.hpp); not for pair_style hybrid.
 #pragma once
 
 #include <algorithm>
@@ -99,6 +99,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
 
   void settings(int narg, char** /*arg*/) override {
     if (narg != 0) fail(std::string("Illegal pair_style ") + Law::name + ": it takes no arguments");
+    // The history fix is created here, with the pair style, so that it comes before the fixes
+    // that insert atoms in pre_exchange (fix pour, fix deposit; contact_history_fix.hpp).
+    create_history();
   }
 
   /// pair_coeff I J <normal parameters> tangential kt gamma_t mu [limit thornton|repulsive|net]
@@ -124,9 +127,6 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       fail(std::string("pair ") + Law::name + " needs atom_style sphere");
     if (!comm->ghost_velocity)
       fail(std::string("pair ") + Law::name + " needs ghost velocities: comm_modify vel yes");
-    if (force->newton_pair)
-      fail(std::string("pair ") + Law::name + " needs 'newton off' (contact history across "
-                                               "ranks; docs/lammps.md)");
     neighbor->request(this, instance_me);
     measure_radii();
     attach_history();
@@ -178,6 +178,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       return (mask[k] & frozen_groupbit_) != 0 ? HUGE_VAL : rmass[k];
     };
     const double dt = update->dt;
+    const bool newton = force->newton_pair != 0;
     double contacts = 0.0;
     if (history_->aligned_with() != neighbor->lastcall)
       fail(std::string("pair ") + Law::name + ": the neighbour list was rebuilt without fix " +
@@ -216,16 +217,16 @@ class pair_cohesive : public LAMMPS_NS::Pair {
           f[i][k] += r.force[k];
           torque[i][k] += r.torque_i[k];
         }
-        if (j < nlocal) {
+        if (newton || j < nlocal) {  // newton on: a ghost's force goes back to its owner
           for (int k = 0; k < 3; ++k) {
             f[j][k] -= r.force[k];
             torque[j][k] += r.torque_j[k];
           }
         }
-        if (acting) contacts += j < nlocal ? 1.0 : 0.5;  // newton off: a ghost pair counts twice
+        if (acting) contacts += newton || j < nlocal ? 1.0 : 0.5;  // newton off: twice
         if (evflag) {
           const double energy = eflag_either ? elastic_energy(law, g.overlap, h) : 0.0;
-          ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, r.force[0], r.force[1], r.force[2], dx, dy, dz);
+          ev_tally_xyz(i, j, nlocal, force->newton_pair, energy, 0.0, r.force[0], r.force[1], r.force[2], dx, dy, dz);
         }
       }
     }
@@ -358,14 +359,18 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     MPI_Allreduce(largest.data(), radius_max_.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
   }
 
-  /// Creates (once) and attaches the fix that carries the contact histories.
-  void attach_history() {
-    int ifix = modify->find_fix(history_fix_id);
-    if (ifix < 0) {
+  /// Creates the fix that carries the contact histories, if there is none.
+  void create_history() {
+    if (modify->find_fix(history_fix_id) < 0)
       modify->add_fix(std::string(history_fix_id) + " all " + contact_history_fix::style_name +
                       " " + std::to_string(history_width));
-      ifix = modify->find_fix(history_fix_id);
-    }
+  }
+
+  /// Attaches the fix that carries the contact histories (created by settings, or by a restart
+  /// file's pair style, which calls no settings).
+  void attach_history() {
+    create_history();
+    const int ifix = modify->find_fix(history_fix_id);
     history_ = dynamic_cast<contact_history_fix*>(modify->fix[ifix]);
     if (history_ == nullptr || history_->width() != history_width)
       fail(std::string("fix ") + history_fix_id + " is not this pair style's history");

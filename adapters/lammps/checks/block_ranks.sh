@@ -5,15 +5,21 @@
 #   - on 1 rank, re-neighboured at every step (the history leaves and re-enters the neighbour
 #     list 3000 times: pre_exchange / post_neighbor of contact_history_fix),
 #   - on 2 ranks (atoms and their contact histories migrate between them),
+#   - with `newton on` on 1, 2 and 4 ranks, and on 2 ranks re-neighboured at every step (a pair
+#     across ranks is then computed by one rank only, and its history reaches the other through
+#     the reverse communication of contact_history_fix's pre_exchange),
 #   - split at step 1500: on 1 rank into two run commands, and on 2 ranks that write a restart
-#     file which 1 rank reads and continues (the histories pass through the restart file),
+#     file which 1 rank reads and continues (the histories pass through the restart file); the
+#     same with newton on for the first half and off for the second,
 # for cohesive/jkr (history: the tangential spring) and cohesive/hysteretic (spring and δ_0).
 # Tolerance: the runs differ only in the order in which pair forces are summed, a rounding
 # difference that the dynamics amplifies to ~1e-12 of the total energy over 3000 steps (measured);
 # the check allows 1e-9 of the total energy per quantity, and contact counts must be equal.
 # Losing the contact histories at each re-neighbouring (tried by disabling the re-matching in
 # post_neighbor) changes the rotational energy by 0.08-0.98 and the pair energy by 0.02-0.23 of
-# the total, and the contact count by up to 96 percent: far outside the tolerance.
+# the total, and the contact count by up to 96 percent: far outside the tolerance. Leaving out the
+# reverse communication of newton on (tried) loses the histories of the pairs across ranks: the
+# 2-rank newton-on runs then differ by 1e-2 to 4e-2 of the total energy.
 # Usage: block_ranks.sh MPIRUN LMP_COHESIVE WORKDIR
 set -euo pipefail
 mpirun=$1; ours=$2; work=$3
@@ -35,26 +41,37 @@ for style in jkr hysteretic; do
   "$ours" -in "$deck" -var style $style -var check no -var out ${style}_1_every.txt -log none -screen none
   "$mpirun" "${mpi_flags[@]}" -np 2 "$ours" -in "$deck" -var style $style -var out ${style}_2.txt \
     -log none -screen none
+  for ranks in 1 2 4; do
+    "$mpirun" "${mpi_flags[@]}" -np $ranks "$ours" -in "$deck" -var style $style -var newton on \
+      -var out ${style}_newton_$ranks.txt -log none -screen none
+  done
+  "$mpirun" "${mpi_flags[@]}" -np 2 "$ours" -in "$deck" -var style $style -var newton on \
+    -var check no -var out ${style}_newton_2_every.txt -log none -screen none
   "$ours" -in "$deck" -var style $style -var steps 1500 -var steps2 1500 -var out ${style}_split.txt \
     -log none -screen none
-  "$mpirun" "${mpi_flags[@]}" -np 2 "$ours" -in "$deck" -var style $style -var steps 1500 \
-    -var restart 1 -var out ${style}_first.txt -log none -screen none
-  "$ours" -in "$(dirname "$deck")/block_continue.in" -var style $style -var restart ${style}.restart \
-    -var out ${style}_continued.txt -log none -screen none
-  # the continued run prints steps 1500..3000: splice it after the first half
-  { grep -v '^#' ${style}_first.txt | awk '$1 < 1500'; grep -v '^#' ${style}_continued.txt; } \
-    > ${style}_restarted.txt
-  for other in ${style}_1_every ${style}_2; do
+  for newton in off on; do
+    "$mpirun" "${mpi_flags[@]}" -np 2 "$ours" -in "$deck" -var style $style -var steps 1500 \
+      -var newton $newton -var restart 1 -var out ${style}_first.txt -log none -screen none
+    "$ours" -in "$(dirname "$deck")/block_continue.in" -var style $style -var restart ${style}.restart \
+      -var out ${style}_continued.txt -log none -screen none
+    # the continued run prints steps 1500..3000: splice it after the first half
+    { grep -v '^#' ${style}_first.txt | awk '$1 < 1500'; grep -v '^#' ${style}_continued.txt; } \
+      > ${style}_restarted_$newton.txt
+  done
+  for other in ${style}_1_every ${style}_2 ${style}_newton_1 ${style}_newton_2 ${style}_newton_4 \
+               ${style}_newton_2_every; do
     read -r n worst bad < <(compare ${style}_1.txt $other.txt)
     verdict=$(awk -v n="$n" -v w="$worst" -v b="$bad" 'BEGIN { print (n == 7 && w <= 1e-9 && b == 0) ? "ok" : "FAIL" }')
     echo "cohesive/$style, 1 rank vs $other: $n samples, max |d energy|/E = $worst, contact mismatches $bad: $verdict"
     [ "$verdict" = ok ] || status=1
   done
   awk '!/^#/ && !seen[$1]++' ${style}_split.txt > ${style}_split_once.txt  # step 1500 is printed twice
-  read -r n worst bad < <(compare ${style}_split_once.txt ${style}_restarted.txt)
-  verdict=$(awk -v n="$n" -v w="$worst" -v b="$bad" 'BEGIN { print (n == 7 && w <= 1e-9 && b == 0) ? "ok" : "FAIL" }')
-  echo "cohesive/$style, split run on 1 rank vs 2 ranks + restart file + 1 rank: $n samples, max |d energy|/E = $worst, contact mismatches $bad: $verdict"
-  [ "$verdict" = ok ] || status=1
+  for newton in off on; do
+    read -r n worst bad < <(compare ${style}_split_once.txt ${style}_restarted_$newton.txt)
+    verdict=$(awk -v n="$n" -v w="$worst" -v b="$bad" 'BEGIN { print (n == 7 && w <= 1e-9 && b == 0) ? "ok" : "FAIL" }')
+    echo "cohesive/$style, split run on 1 rank vs 2 ranks (newton $newton) + restart file + 1 rank (newton off): $n samples, max |d energy|/E = $worst, contact mismatches $bad: $verdict"
+    [ "$verdict" = ok ] || status=1
+  done
 done
 [ $status = 0 ] && echo PASS || echo FAIL
 exit $status

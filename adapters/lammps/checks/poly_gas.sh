@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Check (c) of docs/lammps.md: a polydisperse cohesive gas (poly_gas.in: one atom type,
 # diameters 0.8-1.2 d) with LAMMPS's `pair_style granular` dmt + damping viscoelastic and with
-# cohesive/dmt, each on 1 and on 2 ranks (newton off): the unwrapped positions after 20000
-# steps must agree between the two styles, at the same rank count, to 1e-9 d.
+# cohesive/dmt, each on 1 and on 2 ranks, with newton off and with newton on: the unwrapped
+# positions after 20000 steps must agree between the two styles, at the same rank count and
+# newton setting, to 1e-9 d.
 #
-# Why the same rank count: the gas is chaotic. LAMMPS's own 1-rank and 2-rank runs, which sum the
+# Why the same rank count and setting: the gas is chaotic. LAMMPS's own 1-rank and 2-rank runs, which sum the
 # pair forces in different orders, end a whole diameter apart (printed below as the control):
 # rounding differences of 1e-16 grow to O(d) in 20000 steps. The two styles agree far below that
 # because they evaluate the same algebra on the same neighbour list in the same order, and
@@ -17,10 +18,16 @@ deck=$(cd "$(dirname "$0")" && pwd)/poly_gas.in
 cd "$work"
 mpi=("$mpirun" --oversubscribe)
 [ "$(id -u)" = 0 ] && mpi+=(--allow-run-as-root)
-"$lmp"  -in "$deck" -var model lammps   -var out gas_lammps_1.txt   -log none -screen none
-"$ours" -in "$deck" -var model cohesive -var out gas_cohesive_1.txt -log none -screen gas.screen
-"${mpi[@]}" -np 2 "$lmp"  -in "$deck" -var model lammps   -var out gas_lammps_2.txt   -log none -screen none
-"${mpi[@]}" -np 2 "$ours" -in "$deck" -var model cohesive -var out gas_cohesive_2.txt -log none -screen none
+for newton in off on; do
+  "$lmp"  -in "$deck" -var model lammps   -var newton $newton -var out gas_lammps_${newton}_1.txt \
+    -log none -screen none
+  "$ours" -in "$deck" -var model cohesive -var newton $newton -var out gas_cohesive_${newton}_1.txt \
+    -log none -screen gas_$newton.screen
+  "${mpi[@]}" -np 2 "$lmp"  -in "$deck" -var model lammps   -var newton $newton \
+    -var out gas_lammps_${newton}_2.txt -log none -screen none
+  "${mpi[@]}" -np 2 "$ours" -in "$deck" -var model cohesive -var newton $newton \
+    -var out gas_cohesive_${newton}_2.txt -log none -screen none
+done
 
 # Largest |Δx| over the three unwrapped coordinates of every grain, in diameters (d = 2 mm).
 compare() {
@@ -28,18 +35,20 @@ compare() {
     awk '{ if ($1 != $5) bad++; for (k = 2; k <= 4; k++) { d = $k - $(k + 4); if (d < 0) d = -d; if (d > m) m = d } n++ }
          END { printf "%d %d %.3e\n", n, bad + 0, m / 0.002 }'
 }
-contacts=$(awk '/^ +[0-9]+ +[-0-9.e+]+ +[0-9]+ *$/ { printf "%s%d", sep, $3 / 2; sep = " " }' gas.screen)
+contacts=$(awk '/^ +[0-9]+ +[-0-9.e+]+ +[0-9]+ *$/ { printf "%s%d", sep, $3 / 2; sep = " " }' gas_off.screen)
 echo "contacts every 2000 steps (cohesive/dmt, 1 rank): $contacts"
 status=0
-for ranks in 1 2; do
-  read -r n bad dx < <(compare "gas_lammps_$ranks.txt" "gas_cohesive_$ranks.txt")
-  verdict=ok
-  if [ "$n" -ne 512 ] || [ "$bad" -ne 0 ] || ! awk -v d="$dx" 'BEGIN { exit !(d <= 1e-9) }'; then
-    verdict=FAIL; status=1
-  fi
-  echo "granular dmt vs cohesive/dmt, $ranks rank(s): $n grains, max |dx|/d = $dx: $verdict"
+for newton in off on; do
+  for ranks in 1 2; do
+    read -r n bad dx < <(compare "gas_lammps_${newton}_$ranks.txt" "gas_cohesive_${newton}_$ranks.txt")
+    verdict=ok
+    if [ "$n" -ne 512 ] || [ "$bad" -ne 0 ] || ! awk -v d="$dx" 'BEGIN { exit !(d <= 1e-9) }'; then
+      verdict=FAIL; status=1
+    fi
+    echo "granular dmt vs cohesive/dmt, newton $newton, $ranks rank(s): $n grains, max |dx|/d = $dx: $verdict"
+  done
 done
-read -r n bad dx < <(compare gas_lammps_1.txt gas_lammps_2.txt)
+read -r n bad dx < <(compare gas_lammps_off_1.txt gas_lammps_off_2.txt)
 echo "control, granular dmt on 1 vs 2 ranks: max |dx|/d = $dx (chaos: no agreement expected)"
 [ "$status" -eq 0 ] && echo PASS
 exit "$status"
