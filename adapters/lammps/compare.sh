@@ -5,7 +5,8 @@
 # The deck is benchmarks/lammps/yardstick.in (8788 spheres, 52728 contacts), with newton off for
 # every run (the cohesive styles need it; a pair across the periodic box is then evaluated on
 # both sides, as it would be across ranks): LAMMPS granular hooke + linear_history against
-# cohesive/jkr with N_c = 0 (the same law), granular dmt + linear_history against cohesive/dmt.
+# cohesive/jkr_hooke with N_c = 0 (the same law), granular dmt + linear_history against
+# cohesive/dmt_hertz.
 # Runs are interleaved; printed are the medians over the repeats of LAMMPS's Pair time per
 # contact per step, as CPU time (wall x %CPU of `timer full`) and wall time, and the ratios.
 set -euo pipefail
@@ -28,7 +29,7 @@ for r in $(seq "$repeats"); do
     lmp -in timed.in -var model $m -var newton off -var steps "$steps" -log $m.log -screen none
     pair_time $m $m.log >> times.txt
   done
-  for m in cohesive_jkr cohesive_dmt; do
+  for m in cohesive_jkr_hooke cohesive_dmt_hertz; do
     "$ours" -in timed.in -var model $m -var newton off -var steps "$steps" -log $m.log -screen none
     pair_time $m $m.log >> times.txt
   done
@@ -38,7 +39,7 @@ median() { awk -v m=$1 -v k=$2 '$1 == m { a[++n] = $k }
         print (n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2) }' times.txt; }
 echo "# pair time per contact per step, newton off, $(awk 'NR==1{print $4}' times.txt) contacts, $steps steps, $repeats repeats (medians)"
 printf "%-36s %9s %9s %7s | %9s %9s %7s\n" "LAMMPS style vs cohesive style" "LAMMPS" "cohesive" "ratio" "LAMMPS" "cohesive" "ratio"
-for pair in "hooke_history cohesive_jkr" "dmt_history cohesive_dmt"; do
+for pair in "hooke_history cohesive_jkr_hooke" "dmt_history cohesive_dmt_hertz"; do
   set -- $pair
   a=$(median $1 2); b=$(median $2 2); c=$(median $1 3); d=$(median $2 3)
   awk -v n="$1 vs $2" -v a=$a -v b=$b -v c=$c -v d=$d \

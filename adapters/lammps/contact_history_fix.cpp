@@ -72,7 +72,6 @@ void contact_history_fix::add_partner(int i, double partner_tag, const double* h
 
 void contact_history_fix::pre_exchange() {
   if (pair_ == nullptr || pair_->list == nullptr || offset_.empty()) return;
-  const LAMMPS_NS::NeighList* list = pair_->list;
   const LAMMPS_NS::tagint* tag = atom->tag;
   const int nlocal = atom->nlocal;
   // newton off: a pair (i, j) with a ghost j is in the lists of both ranks, each files it with
@@ -80,17 +79,13 @@ void contact_history_fix::pre_exchange() {
   // j; the reverse communication then hands the ghosts' entries to the ranks that own them.
   const int filed = newton_ ? nall_neigh_ : nlocal_neigh_;
   for (int i = 0; i < std::max({nlocal, nlocal_neigh_, filed}); ++i) partners_[as_size(i)].clear();
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int* jlist = list->firstneigh[i];
-    const double* h_i = values(i);
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const double* h = h_i + as_size(jj) * as_size(width_);
-      if (std::all_of(h, h + width_, [](double x) { return x == 0.0; })) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      add_partner(i, static_cast<double>(tag[j]), h, false);
-      if (j < filed) add_partner(j, static_cast<double>(tag[i]), h, true);
-    }
+  std::vector<double> h(as_size(width_));
+  for (std::size_t slot = 0; slot < slots_; ++slot) {
+    load(slot, h.data());
+    if (std::all_of(h.begin(), h.end(), [](double x) { return x == 0.0; })) continue;
+    const int i = first_[slot], j = second_[slot];
+    add_partner(i, static_cast<double>(tag[j]), h.data(), false);
+    if (j < filed) add_partner(j, static_cast<double>(tag[i]), h.data(), true);
   }
   if (newton_) {
     comm->reverse_comm_fix_variable(this);
@@ -137,26 +132,28 @@ void contact_history_fix::post_neighbor() {
   nall_neigh_ = atom->nlocal + atom->nghost;
   aligned_with_ = neighbor->lastcall;
   offset_.assign(as_size(nlocal_neigh_), 0);
-  std::size_t total = 0;
+  slots_ = 0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    offset_[as_size(i)] = total;
-    total += as_size(list->numneigh[i]) * as_size(width_);
+    offset_[as_size(i)] = slots_;
+    slots_ += as_size(list->numneigh[i]);
   }
-  values_.assign(total, 0.0);
+  first_.resize(slots_);
+  second_.resize(slots_);
+  values_.assign(slots_ * as_size(width_), 0.0);
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    const std::vector<double>& known = partners_[as_size(i)];
-    if (known.empty()) continue;
     const int* jlist = list->firstneigh[i];
-    double* h_i = values(i);
+    const std::size_t base = offset_[as_size(i)];
+    const std::vector<double>& known = partners_[as_size(i)];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const double partner_tag = static_cast<double>(tag[jlist[jj] & NEIGHMASK]);
+      const int j = jlist[jj] & NEIGHMASK;
+      first_[base + as_size(jj)] = i;
+      second_[base + as_size(jj)] = j;
+      const double partner_tag = static_cast<double>(tag[j]);
       for (std::size_t e = 0; e < known.size(); e += entry_size()) {
         if (known[e] != partner_tag) continue;
-        std::copy(known.begin() + static_cast<std::ptrdiff_t>(e + 1),
-                  known.begin() + static_cast<std::ptrdiff_t>(e + entry_size()),
-                  h_i + as_size(jj) * as_size(width_));
+        store(base + as_size(jj), known.data() + e + 1);
         break;
       }
     }
@@ -215,7 +212,8 @@ int contact_history_fix::maxsize_restart() {
 
 double contact_history_fix::memory_usage() {
   double bytes = static_cast<double>(values_.capacity() * sizeof(double) +
-                                     offset_.capacity() * sizeof(std::size_t));
+                                     offset_.capacity() * sizeof(std::size_t) +
+                                     (first_.capacity() + second_.capacity()) * sizeof(int));
   for (const std::vector<double>& list : partners_)
     bytes += static_cast<double>(list.capacity() * sizeof(double));
   return bytes;

@@ -5,8 +5,11 @@
 // re-neighbouring, atom sorting, migration between ranks and restart files, as LAMMPS's own
 // FixNeighHistory does for pair granular (whose header Debian's liblammps-dev does not ship):
 //
-//   between re-neighbourings   the history of pair (i, j) lives at values(i) + W jj, aligned with
-//                              the jj-th neighbour of i in the pair style's half list;
+//   between re-neighbourings   the pairs of the pair style's half list are numbered in list
+//                              order (slot s = first_slot(i) + jj for the jj-th neighbour of i;
+//                              first() and second() hold i and j of each slot), and value k of
+//                              the history of slot s is field(k)[s]: the fields as arrays, as
+//                              the batch kernels read them (pair_kernels.hpp);
 //   pre_exchange (and post_run) every non-zero history is copied to per-atom partner lists:
 //                              atom i gets (tag_j, h), and atom j, when it is owned here, gets
 //                              (tag_i, h reversed), the history of (j, i);
@@ -45,8 +48,21 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   /// Called by the pair style in its init_style: the list to follow and the reversal signs.
   void attach(LAMMPS_NS::Pair* pair, const std::vector<double>& reversal);
 
-  /// The W-double history slots of local atom i's neighbours, in neighbour-list order.
-  double* values(int i) noexcept { return values_.data() + offset_[static_cast<std::size_t>(i)]; }
+  /// The slot of local atom i's first neighbour; its jj-th neighbour's is first_slot(i) + jj.
+  std::size_t first_slot(int i) const noexcept { return offset_[static_cast<std::size_t>(i)]; }
+  /// Value k of every slot's history.
+  double* field(int k) noexcept { return values_.data() + static_cast<std::size_t>(k) * slots_; }
+  /// The history of slot s into h[0 … W − 1], and back.
+  void load(std::size_t s, double* h) const noexcept {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(width_); ++k) h[k] = values_[k * slots_ + s];
+  }
+  void store(std::size_t s, const double* h) noexcept {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(width_); ++k) values_[k * slots_ + s] = h[k];
+  }
+  /// The slots (pairs of the list), and atoms i and j of each.
+  std::size_t slots() const noexcept { return slots_; }
+  const int* first() const noexcept { return first_.data(); }
+  const int* second() const noexcept { return second_.data(); }
   int width() const noexcept { return width_; }
   /// The step of the neighbour list the slots are aligned with (neighbor->lastcall then).
   LAMMPS_NS::bigint aligned_with() const noexcept { return aligned_with_; }
@@ -84,8 +100,10 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   LAMMPS_NS::Pair* pair_ = nullptr;
   std::vector<double> reversal_;
   std::vector<std::vector<double>> partners_;  // per atom: (tag, W values) per partner
-  std::vector<double> values_;                 // per neighbour-list entry: W values
-  std::vector<std::size_t> offset_;            // per local atom: first slot in values_
+  std::vector<double> values_;                 // W fields of slots_ values
+  std::vector<std::size_t> offset_;            // per local atom: its first slot
+  std::vector<int> first_, second_;            // per slot: atoms i and j
+  std::size_t slots_ = 0;
   int nlocal_neigh_ = 0;                       // atom->nlocal when the list was built
   int nall_neigh_ = 0;                         // owned + ghost atoms then
   bool newton_ = false;                        // newton on for pairs

@@ -15,9 +15,11 @@
 // `compute pair` reads the contact count (pvector[0]); the pair energy is the elastic energy,
 // −(separation work of the normal law, from δ to 0) + ½ k_t |ξ|² (not tallied by LAMMPS's
 // granular styles, which report 0); a grain of a `fix freeze` group has an infinite mass (m_eff
-// is the moving partner's); the coefficients go into restart files.
+// is the moving partner's), a grain of a rigid body the body's mass; the coefficients go into
+// restart files.
 // Restrictions (checked): atom_style sphere, `comm_modify vel yes`, atom IDs; `newton on` and
-// `off` both work (the history across ranks: contact_history_fix.hpp); not for pair_style hybrid.
+// `off` both work (the history across ranks: contact_history_fix.hpp); a sub-style of
+// pair_style hybrid too.
 #pragma once
 
 #include <algorithm>
@@ -26,6 +28,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -34,6 +37,8 @@
 #include "cohesive/tangential.hpp"
 #include "contact_history_fix.hpp"
 #include "lammps_headers.hpp"
+#include "laws.hpp"
+#include "pair_kernels.hpp"
 
 namespace cohesive_lammps {
 
@@ -72,8 +77,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     typename Law::material normal;
     tangential_type tangential;
     /// The normal law of a contact of effective radius R_eff (noexcept, unchecked).
-    contact_type at(double effective_radius) const noexcept {
-      return contact_type(Law::at_radius(normal, effective_radius), tangential);
+    contact_type at(double radius_i, double radius_j, double effective_radius) const noexcept {
+      return contact_type(law_between<Law>(normal, radius_i, radius_j, effective_radius),
+                          tangential);
     }
   };
 
@@ -84,6 +90,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     restartinfo = 1;  // the coefficients travel in restart files (write_restart below)
     no_virial_fdotr_compute = 1;
     nextra = 1;
+    comm_forward = 1;  // the rigid-body masses of ghosts (fix rigid)
     pvector = new double[1];
     pvector[0] = 0.0;
   }
@@ -130,11 +137,24 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     neighbor->request(this, instance_me);
     measure_radii();
     attach_history();
+    prepare_batch();
+    if (comm->me == 0 && kernel_ != nullptr && !reported_kernel_) {
+      error->message(FLERR, std::string("pair ") + Law::name + ": batch kernel " + kernel_name_);
+      reported_kernel_ = true;
+    }
     // A grain of a `fix freeze` group does not move: against it, m_eff is the moving partner's
     // mass (as LAMMPS's granular styles take it), i.e. the frozen grain's mass is infinite.
     frozen_groupbit_ = 0;
     const int ifreeze = modify->find_fix_by_style("^freeze");
     if (ifreeze >= 0) frozen_groupbit_ = modify->fix[ifreeze]->groupbit;
+    // A grain of a rigid body (fix rigid, rigid/small, ...: the first fix with rigid_flag) has
+    // the body's mass, as in LAMMPS's granular styles (their mass_rigid).
+    rigid_ = nullptr;
+    for (int k = 0; k < modify->nfix; ++k)
+      if (modify->fix[k]->rigid_flag) {
+        rigid_ = modify->fix[k];
+        break;
+      }
   }
 
   double init_one(int i, int j) override {
@@ -157,77 +177,42 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     // R_eff of the largest radii).
     const double r_eff = cohesive::effective_radius(radius_max_[ui], radius_max_[uj]);
     range_[index(i, j)] = range_[index(j, i)] =
-        r_eff > 0.0 ? cohesive::interaction_range(models_[index(i, j)]->at(r_eff).normal()) : 0.0;
+        r_eff > 0.0 ? cohesive::interaction_range(
+                         models_[index(i, j)]->at(radius_max_[ui], radius_max_[uj], r_eff).normal()) : 0.0;
     return radius_max_[ui] + radius_max_[uj] + range_[index(i, j)];
   }
 
   void compute(int eflag, int vflag) override {
     ev_init(eflag, vflag);
-    const bool advance_history = update->setupflag == 0;
-    double** x = atom->x;
-    double** v = atom->v;
-    double** f = atom->f;
-    double** omega = atom->omega;
-    double** torque = atom->torque;
-    const double* radius = atom->radius;
-    const double* rmass = atom->rmass;
-    const int* type = atom->type;
-    const int* mask = atom->mask;
-    const int nlocal = atom->nlocal;
-    const auto mass_of = [&](int k) {
-      return (mask[k] & frozen_groupbit_) != 0 ? HUGE_VAL : rmass[k];
-    };
-    const double dt = update->dt;
-    const bool newton = force->newton_pair != 0;
-    double contacts = 0.0;
     if (history_->aligned_with() != neighbor->lastcall)
       fail(std::string("pair ") + Law::name + ": the neighbour list was rebuilt without fix " +
            "cohesive/history's post_neighbor (minimize is not supported)");
-
+    const bool advance_history = update->setupflag == 0;
+    const double dt = advance_history ? update->dt : 0.0;
+    if (rigid_ != nullptr && neighbor->ago == 0) measure_rigid_masses();
+    // The batch kernels take the steps that advance the histories and tally nothing (the
+    // energy, the virial and the contact count come from the scalar loop on the steps that ask
+    // for them: `compute pair` reads the count on those steps only).
+    if (kernel_ != nullptr && advance_history && evflag == 0) {
+      compute_batch(dt);
+      return;
+    }
+    const double* x = atom->x[0];
+    const double* radius = atom->radius;
+    const int* type = atom->type;
+    double contacts = 0.0;
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       const int* jlist = list->firstneigh[i];
-      double* slots = history_->values(i);
+      const std::size_t first = history_->first_slot(i);
       for (int jj = 0; jj < list->numneigh[i]; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
-        double* slot = slots + static_cast<std::size_t>(jj) * history_width;
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        const std::size_t pair_types = index(type[i], type[j]);
-        // Out of the law's reach (the radii plus its range beyond contact): a fresh contact
-        // next time. Within it, the law says whether it acts (normal_law.hpp).
-        const double reach = radius[i] + radius[j] + range_[pair_types];
-        if (dx * dx + dy * dy + dz * dz >= reach * reach) {
-          std::fill(slot, slot + history_width, 0.0);
+        const std::size_t slot = first + static_cast<std::size_t>(jj);
+        if (out_of_reach(x, radius, range_[index(type[i], type[j])], i, j)) {
+          history_->store(slot, fresh_.data());
           continue;
         }
-        const cohesive::contact_geometry<double, 3> g = cohesive::make_geometry<3>(
-            x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j], mass_of(i),
-            mass_of(j));
-        // This pair's law, from its own R_eff (a size distribution within one type).
-        const contact_type law = models_[pair_types]->at(g.effective_radius);
-        history_type h;
-        std::memcpy(static_cast<void*>(&h), slot, sizeof(history_type));  // trivially copyable
-        const bool acting = cohesive::engaged(law.normal(), g.overlap, h.normal());
-        // At set-up the force comes from the stored history, not advanced (dt = 0: no spring
-        // increment) and not stored, as LAMMPS granular does (historyupdate).
-        const cohesive::contact_result<double, 3> r = law.evaluate(g, advance_history ? dt : 0.0, h);
-        if (advance_history) std::memcpy(slot, &h, sizeof(history_type));
-
-        for (int k = 0; k < 3; ++k) {
-          f[i][k] += r.force[k];
-          torque[i][k] += r.torque_i[k];
-        }
-        if (newton || j < nlocal) {  // newton on: a ghost's force goes back to its owner
-          for (int k = 0; k < 3; ++k) {
-            f[j][k] -= r.force[k];
-            torque[j][k] += r.torque_j[k];
-          }
-        }
-        if (acting) contacts += newton || j < nlocal ? 1.0 : 0.5;  // newton off: twice
-        if (evflag) {
-          const double energy = eflag_either ? elastic_energy(law, g.overlap, h) : 0.0;
-          ev_tally_xyz(i, j, nlocal, force->newton_pair, energy, 0.0, r.force[0], r.force[1], r.force[2], dx, dy, dz);
-        }
+        contacts += evaluate_pair(i, j, slot, dt, advance_history);
       }
     }
     pvector[0] = contacts;
@@ -347,13 +332,28 @@ class pair_cohesive : public LAMMPS_NS::Pair {
            law.tangential().stored_energy(h.tangential());
   }
 
-  /// The largest radius of each type, over all ranks (for the cutoff).
+  /// The largest radius of each type, over all ranks (for the cutoff): of the atoms present, and
+  /// of those a `fix pour` or `fix deposit` can insert during the run, which each reports per
+  /// type through extract("radius", type) (LAMMPS's PairGranular::init_style does the same:
+  /// "include future FixPour and FixDeposit particles as dynamic").
   void measure_radii() {
     const int n = atom->ntypes;
     std::vector<double> largest(static_cast<std::size_t>(n + 1), 0.0);
     for (int i = 0; i < atom->nlocal; ++i) {
       const auto t = static_cast<std::size_t>(atom->type[i]);
       largest[t] = std::max(largest[t], atom->radius[i]);
+    }
+    for (int k = 0; k < modify->nfix; ++k) {
+      LAMMPS_NS::Fix* inserting = modify->fix[k];
+      if (!LAMMPS_NS::utils::strmatch(inserting->style, "^pour") &&
+          !LAMMPS_NS::utils::strmatch(inserting->style, "^deposit"))
+        continue;
+      for (int t = 1; t <= n; ++t) {
+        int dim = t;  // in: the type; out: the dimension of the data (0, a scalar)
+        const auto* radius = static_cast<const double*>(inserting->extract("radius", dim));
+        double& most = largest[static_cast<std::size_t>(t)];
+        if (radius != nullptr && *radius > 0.0) most = std::max(most, *radius);
+      }
     }
     radius_max_.assign(largest.size(), 0.0);
     MPI_Allreduce(largest.data(), radius_max_.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
@@ -388,11 +388,283 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     return signs;
   }
 
+  /// Whether atoms i and j are beyond the law's reach (the radii plus its range beyond
+  /// contact): a fresh contact next time. Within it, the law says whether it acts
+  /// (normal_law.hpp).
+  static bool out_of_reach(const double* x, const double* radius, double range, int i,
+                           int j) noexcept {
+    const std::size_t a = 3 * static_cast<std::size_t>(i), b = 3 * static_cast<std::size_t>(j);
+    const double dx = x[a] - x[b], dy = x[a + 1] - x[b + 1], dz = x[a + 2] - x[b + 2];
+    const double reach = radius[i] + radius[j] + range;
+    return dx * dx + dy * dy + dz * dz >= reach * reach;
+  }
+
+  /// One contact through the scalar make_geometry and contact::evaluate, its forces and
+  /// torques added (to a ghost j with newton on, whose owner gets them by LAMMPS's reverse
+  /// communication), tallied when LAMMPS asks; 1 if the law acts (½ for a ghost j with newton
+  /// off, which both ranks count), 0 otherwise. At set-up (dt = 0, advance = false) the force
+  /// comes from the stored history, neither advanced nor stored, as LAMMPS granular does
+  /// (historyupdate).
+  double evaluate_pair(int i, int j, std::size_t slot, double dt, bool advance) {
+    double** x = atom->x;
+    double** f = atom->f;
+    double** torque = atom->torque;
+    const int nlocal = atom->nlocal;
+    const bool newton = force->newton_pair != 0;
+    const cohesive::contact_geometry<double, 3> g = cohesive::make_geometry<3>(
+        x[i], x[j], atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], atom->radius[i],
+        atom->radius[j], mass_of(i), mass_of(j));
+    // This pair's law, from its own R_eff (a size distribution within one type).
+    const contact_type law = models_[index(atom->type[i], atom->type[j])]->at(
+        atom->radius[i], atom->radius[j], g.effective_radius);
+    std::array<double, history_width> values;
+    history_->load(slot, values.data());
+    history_type h;
+    std::memcpy(static_cast<void*>(&h), values.data(), sizeof(history_type));  // trivially copyable
+    const bool acting = cohesive::engaged(law.normal(), g.overlap, h.normal());
+    const cohesive::contact_result<double, 3> r = law.evaluate(g, dt, h);
+    if (advance) {
+      std::memcpy(values.data(), &h, sizeof(history_type));
+      history_->store(slot, values.data());
+    }
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] += r.force[k];
+      torque[i][k] += r.torque_i[k];
+    }
+    if (newton || j < nlocal) {
+      for (int k = 0; k < 3; ++k) {
+        f[j][k] -= r.force[k];
+        torque[j][k] += r.torque_j[k];
+      }
+    }
+    if (evflag) {
+      const double energy = eflag_either ? elastic_energy(law, g.overlap, h) : 0.0;
+      ev_tally_xyz(i, j, nlocal, force->newton_pair, energy, 0.0, r.force[0], r.force[1],
+                   r.force[2], x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+    }
+    return acting ? (newton || j < nlocal ? 1.0 : 0.5) : 0.0;
+  }
+
+  /// A grain of a `fix freeze` group does not move: against it, m_eff is the moving partner's
+  /// mass (as LAMMPS's granular styles take it), i.e. the frozen grain's mass is infinite.
+  double mass_of(int k) const noexcept {
+    if ((atom->mask[k] & frozen_groupbit_) != 0) return HUGE_VAL;
+    if (rigid_ != nullptr && rigid_mass_[static_cast<std::size_t>(k)] > 0.0)
+      return rigid_mass_[static_cast<std::size_t>(k)];
+    return atom->rmass[k];
+  }
+
+  /// The mass of the rigid body of each owned atom (0 for an atom in none), sent to the ghosts:
+  /// at every re-neighbouring, as LAMMPS's granular styles do (bodies do not change between).
+  void measure_rigid_masses() {
+    int dim = 0;
+    const auto* body = static_cast<const int*>(rigid_->extract("body", dim));
+    const auto* body_mass = static_cast<const double*>(rigid_->extract("masstotal", dim));
+    if (body == nullptr || body_mass == nullptr)
+      fail(std::string("pair ") + Law::name + ": fix " + rigid_->style +
+           " does not give its bodies' masses (extract body, masstotal)");
+    rigid_mass_.assign(static_cast<std::size_t>(atom->nmax), 0.0);
+    for (int k = 0; k < atom->nlocal; ++k)
+      rigid_mass_[static_cast<std::size_t>(k)] = body[k] >= 0 ? body_mass[body[k]] : 0.0;
+    comm->forward_comm_pair(this);
+  }
+
+ public:
+  int pack_forward_comm(int n, int* atoms, double* buf, int /*pbc_flag*/, int* /*pbc*/) override {
+    for (int k = 0; k < n; ++k) buf[k] = rigid_mass_[static_cast<std::size_t>(atoms[k])];
+    return n;
+  }
+  void unpack_forward_comm(int n, int first, double* buf) override {
+    for (int k = 0; k < n; ++k) rigid_mass_[static_cast<std::size_t>(first + k)] = buf[k];
+  }
+
+ private:
+
+  /// compute() through the batch kernel. Where every atom (owned and ghost) has the radius of
+  /// one and the same type, the kernel takes the whole list, slot by slot, with the history
+  /// fix's arrays in place: a pair beyond reach gets zero force and a fresh history from the law
+  /// itself (it is not engaged). Otherwise the contacts of grains that have their type's radius
+  /// are gathered per type pair, with their histories, and every other contact goes through
+  /// evaluate_pair.
+  void compute_batch(double dt) {
+    const double* x = atom->x[0];
+    const double* radius = atom->radius;
+    const int* type = atom->type;
+    const int nall = atom->nlocal + atom->nghost;
+    bool uniform = nall > 0;
+    for (int k = 0; k < nall && uniform; ++k)
+      uniform = type[k] == type[0] && radius[k] == batch_radius_[static_cast<std::size_t>(type[k])];
+    if (uniform) {
+      run_kernel(type[0], type[0], history_->slots(), history_->first(), history_->second(),
+                 [&](int k) { return history_->field(k); }, dt);
+      return;
+    }
+    for (batch_bucket& b : buckets_) b.clear();
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
+      const int* jlist = list->firstneigh[i];
+      const std::size_t first = history_->first_slot(i);
+      const std::size_t ti = static_cast<std::size_t>(type[i]);
+      const bool i_batch = radius[i] == batch_radius_[ti];
+      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const std::size_t slot = first + static_cast<std::size_t>(jj);
+        const std::size_t pair_types = index(type[i], type[j]);
+        if (out_of_reach(x, radius, range_[pair_types], i, j)) {
+          history_->store(slot, fresh_.data());
+          continue;
+        }
+        if (i_batch && radius[j] == batch_radius_[static_cast<std::size_t>(type[j])])
+          buckets_[pair_types].add(i, j, slot, *history_);
+        else
+          (void)evaluate_pair(i, j, slot, dt, true);
+      }
+    }
+    for (int ti = 1; ti <= atom->ntypes; ++ti)
+      for (int tj = 1; tj <= atom->ntypes; ++tj) {
+        batch_bucket& b = buckets_[index(ti, tj)];
+        const std::size_t n = b.first.size();
+        if (n == 0) continue;
+        run_kernel(ti, tj, n, b.first.data(), b.second.data(),
+                   [&](int k) { return b.fields[static_cast<std::size_t>(k)].data(); }, dt);
+        std::array<double, history_width> values;
+        for (std::size_t p = 0; p < n; ++p) {
+          for (std::size_t k = 0; k < history_width; ++k) values[k] = b.fields[k][p];
+          history_->store(b.slot[p], values.data());
+        }
+      }
+  }
+
+  /// The contacts of one type pair gathered for the batch kernel, with their history slots
+  /// and their histories field by field.
+  struct batch_bucket {
+    std::vector<int> first, second;
+    std::vector<std::size_t> slot;
+    std::vector<double> fields[history_width];
+    void clear() noexcept {
+      first.clear();
+      second.clear();
+      slot.clear();
+      for (std::vector<double>& field : fields) field.clear();
+    }
+    void add(int i, int j, std::size_t s, const contact_history_fix& history) {
+      first.push_back(i);
+      second.push_back(j);
+      slot.push_back(s);
+      std::array<double, history_width> values;
+      history.load(s, values.data());
+      for (std::size_t k = 0; k < history_width; ++k) fields[k].push_back(values[k]);
+    }
+  };
+
+  /// The batch kernel on n contacts of types (ti, tj): atoms first[p] and second[p], value k of
+  /// the history of contact p at field(k)[p].
+  template <class Fields>
+  void run_kernel(int ti, int tj, std::size_t n, const int* first, const int* second,
+                  const Fields& field, double dt) {
+    const double* mass = atom->rmass;
+    if (frozen_groupbit_ != 0 || rigid_ != nullptr) {  // frozen: infinite; rigid: the body's
+      const int nall = atom->nlocal + atom->nghost;
+      masses_.resize(static_cast<std::size_t>(nall));
+      for (int k = 0; k < nall; ++k) masses_[static_cast<std::size_t>(k)] = mass_of(k);
+      mass = masses_.data();
+    }
+    const coefficients& c = coefficients_[index(ti, tj)];
+    cohesive_lammps_kernels::pair_batch batch{};
+    batch.law = law_index;
+    batch.normal = c.normal.data();
+    batch.tangential[0] = c.tangential.stiffness;
+    batch.tangential[1] = c.tangential.damping;
+    batch.tangential[2] = c.tangential.friction;
+    batch.limit = static_cast<int>(c.tangential.limit);
+    batch.radius_i = batch_radius_[static_cast<std::size_t>(ti)];
+    batch.radius_j = batch_radius_[static_cast<std::size_t>(tj)];
+    batch.effective_radius = cohesive::effective_radius(batch.radius_i, batch.radius_j);
+    batch.count = n;
+    batch.first = first;
+    batch.second = second;
+    batch.position = atom->x[0];
+    batch.velocity = atom->v[0];
+    batch.angular_velocity = atom->omega[0];
+    batch.radius = atom->radius;
+    batch.mass = mass;
+    batch.force = atom->f[0];
+    batch.torque = atom->torque[0];
+    batch.dt = dt;
+    for (int k = 0; k < history_width; ++k) batch.history[k] = field(k);
+    batch.history_width = history_width;
+    (void)kernel_(batch);  // (prepare_batch made sure this law runs in the kernel)
+  }
+
+  /// Whether the batch kernel runs this law; the radius of each type whose grains all have
+  /// one (NaN for a type with a size distribution: its contacts take the scalar loop).
+  void prepare_batch() {
+    kernel_ = nullptr;
+    const int n = atom->ntypes;
+    buckets_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 1), {});
+    batch_radius_.assign(static_cast<std::size_t>(n + 1), std::nan(""));
+    if (law_index >= std::tuple_size<all_laws>::value) return;
+    const char* isa = nullptr;
+    cohesive_lammps_kernels::kernel k = cohesive_lammps_kernels::batch_kernel(&isa);
+    if (k == nullptr) return;
+    cohesive_lammps_kernels::pair_batch probe{};
+    probe.law = law_index;
+    const std::array<double, Law::normal_count> unit = probe_coefficients();
+    probe.normal = unit.data();
+    probe.radius_i = probe.radius_j = 2.0;
+    probe.effective_radius = 1.0;
+    if (!k(probe)) return;  // no lanes for this law
+    kernel_ = k;
+    kernel_name_ = isa;
+    std::vector<double> smallest(static_cast<std::size_t>(n + 1), HUGE_VAL), largest(smallest.size(), 0.0);
+    for (int i = 0; i < atom->nlocal; ++i) {
+      const auto t = static_cast<std::size_t>(atom->type[i]);
+      smallest[t] = std::min(smallest[t], atom->radius[i]);
+      largest[t] = std::max(largest[t], atom->radius[i]);
+    }
+    std::vector<double> low(smallest.size()), high(smallest.size());
+    MPI_Allreduce(smallest.data(), low.data(), n + 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(largest.data(), high.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
+    for (std::size_t t = 1; t < low.size(); ++t)
+      if (low[t] == high[t] && low[t] > 0.0) batch_radius_[t] = low[t];
+  }
+
+  /// Valid coefficients of the first set type pair (for probing the kernel).
+  std::array<double, Law::normal_count> probe_coefficients() const {
+    for (int i = 1; i <= atom->ntypes; ++i)
+      for (int j = i; j <= atom->ntypes; ++j)
+        if (setflag[i][j]) return coefficients_[index(i, j)].normal;
+    return {};
+  }
+
+  /// The position of Law in all_laws (its size if absent: no batch kernel).
+  template <std::size_t I = 0>
+  static constexpr std::size_t find_law() {
+    if constexpr (I == std::tuple_size<all_laws>::value) {
+      return I;
+    } else if constexpr (std::is_same<std::tuple_element_t<I, all_laws>, Law>::value) {
+      return I;
+    } else {
+      return find_law<I + 1>();
+    }
+  }
+  static constexpr std::size_t law_index = find_law();
+
+  cohesive_lammps_kernels::kernel kernel_ = nullptr;
+  const char* kernel_name_ = "none";
+  bool reported_kernel_ = false;
+  std::vector<batch_bucket> buckets_;
+  std::vector<double> batch_radius_;
+  std::vector<double> masses_;
+  std::array<double, history_width> fresh_{};  // a fresh contact's history: zeros
+
   std::vector<coefficients> coefficients_;
   std::vector<std::optional<pair_model>> models_;
   std::vector<double> range_;  // per type pair: the law's range beyond contact
   std::vector<double> radius_max_;
   int frozen_groupbit_ = 0;  // the group of `fix freeze`, if any
+  LAMMPS_NS::Fix* rigid_ = nullptr;  // the fix of the rigid bodies, if any
+  std::vector<double> rigid_mass_;   // per atom (owned and ghost): its body's mass, or 0
   contact_history_fix* history_ = nullptr;
 };
 

@@ -9,7 +9,8 @@ class LAMMPS;
 
 namespace cohesive_lammps {
 
-/// Registers cohesive/jkr, cohesive/dmt, cohesive/hysteretic and fix cohesive/history.
+/// Registers the pair style of every law of laws.hpp (all_laws) under its name, the former names
+/// of all_aliases, and fix cohesive/history.
 void register_styles(LAMMPS_NS::LAMMPS* lmp);
 
 }  // namespace cohesive_lammps

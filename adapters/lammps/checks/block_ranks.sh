@@ -11,7 +11,8 @@
 #   - split at step 1500: on 1 rank into two run commands, and on 2 ranks that write a restart
 #     file which 1 rank reads and continues (the histories pass through the restart file); the
 #     same with newton on for the first half and off for the second,
-# for cohesive/jkr (history: the tangential spring) and cohesive/hysteretic (spring and δ_0).
+# for cohesive/jkr_hooke (history: the tangential spring) and cohesive/dmt_hooke_hysteretic
+# (spring and δ_0).
 # Tolerance: the runs differ only in the order in which pair forces are summed, a rounding
 # difference that the dynamics amplifies to ~1e-12 of the total energy over 3000 steps (measured);
 # the check allows 1e-9 of the total energy per quantity, and contact counts must be equal.
@@ -36,7 +37,7 @@ compare() {  # largest |difference| of ke, erotate, pe over the total energy; co
 }
 
 status=0
-for style in jkr hysteretic; do
+for style in jkr_hooke dmt_hooke_hysteretic; do
   "$ours" -in "$deck" -var style $style -var out ${style}_1.txt -log none -screen none
   "$ours" -in "$deck" -var style $style -var check no -var out ${style}_1_every.txt -log none -screen none
   "$mpirun" "${mpi_flags[@]}" -np 2 "$ours" -in "$deck" -var style $style -var out ${style}_2.txt \

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Check (a) of docs/lammps.md: the same two-sphere DMT collision (collision.in) with LAMMPS's
-# `pair_style granular` dmt + damping viscoelastic and with cohesive/dmt given the same numbers.
+# `pair_style granular` dmt + damping viscoelastic and with cohesive/dmt_hertz given the same
+# numbers.
 #
 # Tolerance: both runs integrate with the same fix nve/sphere and time step, and the two force
 # expressions are the same algebra (k_n = (4/3) E_eff sqrt(R_eff), N_c = 4 pi gamma R_eff,
@@ -27,7 +28,7 @@ compare() {
 read -r n dx dv < <(compare dmt_lammps.txt dmt_cohesive.txt)
 read -r nc cx cv < <(compare dmt_lammps.txt dmt_control.txt)
 rebound=$(awk '!/^#/ { v = $3 } END { printf "%.6f", -v / 0.05 }' dmt_lammps.txt)
-echo "LAMMPS granular dmt vs cohesive/dmt: $n samples, max |d sep|/2R = $dx, max |d v1|/v0 = $dv"
+echo "LAMMPS granular dmt vs cohesive/dmt_hertz: $n samples, max |d sep|/2R = $dx, max |d v1|/v0 = $dv"
 echo "control (gamma read as work of adhesion): max |d sep|/2R = $cx, max |d v1|/v0 = $cv"
 echo "restitution of the LAMMPS run: $rebound"
 # A grain against a frozen one (fix freeze): m_eff is the moving grain's mass in both styles.
