@@ -97,6 +97,10 @@ if(COHESIVE_BUILD_TESTS AND COHESIVE_LMP AND COHESIVE_MPIRUN)
            COMMAND bash ${checks}/wall_rest.sh $<TARGET_FILE:lmp_cohesive> ${work})
   add_test(NAME lammps_wall_ranks
            COMMAND bash ${checks}/wall_ranks.sh ${COHESIVE_MPIRUN} $<TARGET_FILE:lmp_cohesive> ${work})
+  add_test(NAME lammps_incline_ranks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/lammps/incline/check_ranks.sh
+                   ${COHESIVE_MPIRUN} $<TARGET_FILE:lmp_cohesive> ${work})
+  set_tests_properties(lammps_incline_ranks PROPERTIES TIMEOUT 300)
   add_test(NAME lammps_pour_ranks
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/lammps/pour/check_ranks.sh
                    ${COHESIVE_MPIRUN} $<TARGET_FILE:lmp_cohesive> ${work})

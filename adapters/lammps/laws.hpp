@@ -131,6 +131,8 @@ struct jkr_hooke_law {
   static material make_material(const std::array<double, 3>& c) {
     return normal_type(c[0], c[1], c[2]);
   }
+  /// The law does not depend on the pair's radii: one law for a whole size distribution.
+  static constexpr bool same_at_every_radius = true;
   static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
     return m;
   }
@@ -178,6 +180,8 @@ struct dmt_hooke_hysteretic_law {
   static material make_material(const std::array<double, 4>& c) {
     return normal_type(c[0], c[1], c[2], c[3]);
   }
+  /// The law does not depend on the pair's radii: one law for a whole size distribution.
+  static constexpr bool same_at_every_radius = true;
   static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
     return m;
   }
@@ -363,6 +367,8 @@ struct hooke_adhesion_law_of {
   static material make_material(const std::array<double, 4>& c) {
     return normal_type(hooke(c[0], c[1]), Adhesion(c[2], c[3]));
   }
+  /// The law does not depend on the pair's radii: one law for a whole size distribution.
+  static constexpr bool same_at_every_radius = true;
   static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
     return m;
   }
@@ -452,6 +458,12 @@ struct hertz_liquid_bridge_law {
                                                        cohesive::detail::unchecked_t{}));
   }
 };
+
+/// Whether Law's normal law is the same at every radius (Law::same_at_every_radius).
+template <class Law, class = void>
+struct same_at_every_radius : std::false_type {};
+template <class Law>
+struct same_at_every_radius<Law, std::enable_if_t<Law::same_at_every_radius>> : std::true_type {};
 
 template <class Law, class = void>
 struct has_at_radii : std::false_type {};

@@ -480,12 +480,12 @@ class pair_cohesive : public LAMMPS_NS::Pair {
 
  private:
 
-  /// compute() through the batch kernel. Where every atom (owned and ghost) has the radius of
-  /// one and the same type, the kernel takes the whole list, slot by slot, with the history
-  /// fix's arrays in place: a pair beyond reach gets zero force and a fresh history from the law
-  /// itself (it is not engaged). Otherwise the contacts of grains that have their type's radius
-  /// are gathered per type pair, with their histories, and every other contact goes through
-  /// evaluate_pair.
+  /// compute() through the batch kernel. Where every atom (owned and ghost) is of one and the
+  /// same type and has its radius (any radius, for a law that is the same at every radius), and
+  /// most pairs of the list are within reach, the kernel takes the whole list, slot by slot, with the history fix's arrays in place: a pair
+  /// beyond reach gets zero force and a fresh history from the law itself (it is not engaged).
+  /// Otherwise the contacts of grains that have their type's radius (any, likewise) are gathered
+  /// per type pair, with their histories, and every other contact goes through evaluate_pair.
   void compute_batch(double dt) {
     const double* x = atom->x[0];
     const double* radius = atom->radius;
@@ -493,8 +493,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     const int nall = atom->nlocal + atom->nghost;
     bool uniform = nall > 0;
     for (int k = 0; k < nall && uniform; ++k)
-      uniform = type[k] == type[0] && radius[k] == batch_radius_[static_cast<std::size_t>(type[k])];
-    if (uniform) {
+      uniform = type[k] == type[0] &&
+                (radius_free || radius[k] == batch_radius_[static_cast<std::size_t>(type[k])]);
+    if (uniform && mostly_within_reach(x, radius)) {
       run_kernel(type[0], type[0], history_->slots(), history_->first(), history_->second(),
                  [&](int k) { return history_->field(k); }, dt);
       return;
@@ -505,7 +506,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       const int* jlist = list->firstneigh[i];
       const std::size_t first = history_->first_slot(i);
       const std::size_t ti = static_cast<std::size_t>(type[i]);
-      const bool i_batch = radius[i] == batch_radius_[ti];
+      const bool i_batch = radius_free || radius[i] == batch_radius_[ti];
       for (int jj = 0; jj < list->numneigh[i]; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
         const std::size_t slot = first + static_cast<std::size_t>(jj);
@@ -514,7 +515,8 @@ class pair_cohesive : public LAMMPS_NS::Pair {
           history_->store(slot, fresh_.data());
           continue;
         }
-        if (i_batch && radius[j] == batch_radius_[static_cast<std::size_t>(type[j])])
+        if (i_batch &&
+            (radius_free || radius[j] == batch_radius_[static_cast<std::size_t>(type[j])]))
           buckets_[pair_types].add(i, j, slot, *history_);
         else
           (void)evaluate_pair(i, j, slot, dt, true);
@@ -533,6 +535,27 @@ class pair_cohesive : public LAMMPS_NS::Pair {
           history_->store(b.slot[p], values.data());
         }
       }
+  }
+
+  /// Whether most pairs of the list (more than half) are within the law's reach, counted at the
+  /// first step after each re-neighbouring: then the kernel takes the whole list, and the pairs
+  /// beyond reach cost it less than sorting them out; otherwise (a loose packing, a gas, a
+  /// large skin) the contacts are gathered first.
+  bool mostly_within_reach(const double* x, const double* radius) {
+    if (reach_counted_at_ != neighbor->lastcall) {
+      reach_counted_at_ = neighbor->lastcall;
+      const int* first = history_->first();
+      const int* second = history_->second();
+      const int* type = atom->type;
+      std::size_t within = 0;
+      for (std::size_t p = 0; p < history_->slots(); ++p)
+        within += out_of_reach(x, radius, range_[index(type[first[p]], type[second[p]])],
+                               first[p], second[p])
+                      ? 0
+                      : 1;
+      mostly_within_reach_ = 2 * within > history_->slots();
+    }
+    return mostly_within_reach_;
   }
 
   /// The contacts of one type pair gathered for the batch kernel, with their history slots
@@ -577,8 +600,10 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     batch.tangential[1] = c.tangential.damping;
     batch.tangential[2] = c.tangential.friction;
     batch.limit = static_cast<int>(c.tangential.limit);
-    batch.radius_i = batch_radius_[static_cast<std::size_t>(ti)];
-    batch.radius_j = batch_radius_[static_cast<std::size_t>(tj)];
+    // (a law that is the same at every radius takes any: its grains may have a size
+    // distribution, and batch_radius_ then holds NaN)
+    batch.radius_i = radius_free ? 1.0 : batch_radius_[static_cast<std::size_t>(ti)];
+    batch.radius_j = radius_free ? 1.0 : batch_radius_[static_cast<std::size_t>(tj)];
     batch.effective_radius = cohesive::effective_radius(batch.radius_i, batch.radius_j);
     batch.count = n;
     batch.first = first;
@@ -649,11 +674,16 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     }
   }
   static constexpr std::size_t law_index = find_law();
+  /// Whether the law is the same at every radius (the Hookean laws): the batch kernel then takes
+  /// the contacts of every size.
+  static constexpr bool radius_free = same_at_every_radius<Law>::value;
 
   cohesive_lammps_kernels::kernel kernel_ = nullptr;
   const char* kernel_name_ = "none";
   bool reported_kernel_ = false;
   std::vector<batch_bucket> buckets_;
+  LAMMPS_NS::bigint reach_counted_at_ = -1;  // the list on which mostly_within_reach counted
+  bool mostly_within_reach_ = false;
   std::vector<double> batch_radius_;
   std::vector<double> masses_;
   std::array<double, history_width> fresh_{};  // a fresh contact's history: zeros

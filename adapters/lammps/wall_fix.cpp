@@ -117,8 +117,16 @@ wall_fix_base::wall_fix_base(LAMMPS_NS::LAMMPS* host, int narg, char** arg, int 
 }
 
 wall_fix_base::~wall_fix_base() {
+  if (!registered_) return;  // the constructor stopped before (an error in the command)
   atom->delete_callback(id, LAMMPS_NS::Atom::GROW);
   atom->delete_callback(id, LAMMPS_NS::Atom::RESTART);
+}
+
+void wall_fix_base::register_with_atoms() {
+  grow_arrays(atom->nmax);
+  atom->add_callback(LAMMPS_NS::Atom::GROW);
+  atom->add_callback(LAMMPS_NS::Atom::RESTART);
+  registered_ = true;
 }
 
 void wall_fix_base::fail(const std::string& message) { error->all(FLERR, message); }
@@ -139,6 +147,14 @@ void wall_fix_base::init() {
   frozen_groupbit_ = 0;
   const int ifreeze = modify->find_fix_by_style("^freeze");
   if (ifreeze >= 0) frozen_groupbit_ = modify->fix[ifreeze]->groupbit;
+  // A grain of a rigid body has the body's mass (the first fix with rigid_flag), as fix
+  // wall/gran and pair_cohesive.hpp take it.
+  rigid_ = nullptr;
+  for (int k = 0; k < modify->nfix; ++k)
+    if (modify->fix[k]->rigid_flag) {
+      rigid_ = modify->fix[k];
+      break;
+    }
 }
 
 std::array<wall_fix_base::wall_state, wall_fix_base::wall_count> wall_fix_base::walls_now() const {
@@ -293,9 +309,7 @@ class wall_fix final : public wall_fix_base {
     } catch (const cohesive::invalid_parameter& e) {
       fail(std::string("fix ") + wall_fix_style_name + " " + law_name_ + ": " + e.what());
     }
-    grow_arrays(atom->nmax);
-    atom->add_callback(LAMMPS_NS::Atom::GROW);
-    atom->add_callback(LAMMPS_NS::Atom::RESTART);
+    register_with_atoms();
   }
 
   void post_force(int /*vflag*/) override {
@@ -309,8 +323,15 @@ class wall_fix final : public wall_fix_base {
     double** omega = atom->omega;
     double** torque = atom->torque;
     const double* radius = atom->radius;
-    const double* rmass = atom->rmass;
     const int* mask = atom->mask;
+    const int* body = nullptr;
+    const double* body_mass = nullptr;
+    if (rigid_ != nullptr) {
+      int dim = 0;
+      body = static_cast<const int*>(rigid_->extract("body", dim));
+      body_mass = static_cast<const double*>(rigid_->extract("masstotal", dim));
+      if (body_mass == nullptr) body = nullptr;
+    }
     tally t;
     for (int i = 0; i < atom->nlocal; ++i) {
       const bool acted_on = (mask[i] & groupbit) != 0 && (mask[i] & frozen_groupbit_) == 0;
@@ -320,7 +341,8 @@ class wall_fix final : public wall_fix_base {
           zero_slot(i, k);
           continue;
         }
-        evaluate(w, x[i], v[i], omega[i], radius[i], rmass[i], dt, advance, slot(i, k), f[i],
+        evaluate(w, x[i], v[i], omega[i], radius[i], mass_of(i, body, body_mass), dt, advance,
+                 slot(i, k), f[i],
                  torque[i], t);
       }
     }
@@ -337,8 +359,12 @@ class wall_fix final : public wall_fix_base {
     const vec xi(x[0], x[1], x[2]);
     const vec point(w.point[0], w.point[1], w.point[2]);
     const vec normal(w.normal[0], w.normal[1], w.normal[2]);
-    // R_eff = R_i (the R_j → ∞ limit): this grain's law, from the wall's material.
-    const contact_type law(Law::at_radius(*material_, radius), *tangential_model_);
+    // R_eff = R_i (the R_j → ∞ limit): this grain's law, from the wall's material. A law that
+    // needs both radii (the sjkr lens) gets R_j = 2^100 R_i: finite, so that its ratios of
+    // sums (R_i + R_j − δ/2)/(R_i + R_j − δ) round to exactly 1, the limit of a plane, and R_eff
+    // rounds to R_i.
+    const contact_type law(law_between<Law>(*material_, radius, std::ldexp(radius, 100), radius),
+                           *tangential_model_);
     const double reach = radius + cohesive::interaction_range(law.normal());
     if ((xi - point).dot(normal) >= reach) {  // out of reach: a fresh contact next time
       std::fill(slot, slot + history_width, 0.0);

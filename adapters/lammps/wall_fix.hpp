@@ -33,7 +33,7 @@
 // fix_wall_gran.cpp; measured with Debian's lmp: its static wall force at a given δ is
 // (4/3) E/(2(1 − ν)) sqrt(R) δ^{3/2} to 13 digits), a factor 1 + ν softer than its own pair
 // style's self pair: to give that LAMMPS the wall of this fix, pass it E/(1 + ν) (docs/lammps.md,
-// check (i)). Its N_c = 4πγR_i (γ per surface) and its dashpot η_n0 m_i sqrt(R_i δ) δ̇ are the
+// check (W1)). Its N_c = 4πγR_i (γ per surface) and its dashpot η_n0 m_i sqrt(R_i δ) δ̇ are the
 // ones above (measured the same way).
 //
 // Conventions kept from pair_cohesive.hpp and fix wall/gran: at set-up (update->setupflag) the
@@ -134,6 +134,9 @@ class wall_fix_base : public LAMMPS_NS::Fix {
                 const std::string& usage);
   ~wall_fix_base() override;
 
+  /// Sizes the per-atom histories and registers the fix's per-atom callbacks (grow, restart):
+  /// the last step of a successful construction.
+  void register_with_atoms();
   [[noreturn]] void fail(const std::string& message);
   double number(const char* text);
 
@@ -161,6 +164,12 @@ class wall_fix_base : public LAMMPS_NS::Fix {
   tangential_coefficients tangential_;
   std::string law_name_;       // as given (arg[3])
   int frozen_groupbit_ = 0;    // the group of `fix freeze`, if any
+  LAMMPS_NS::Fix* rigid_ = nullptr;  // the fix of the rigid bodies, if any
+  /// The mass of local atom i in m_eff: its rigid body's (fix rigid's masstotal, as fix
+  /// wall/gran takes it) or its own.
+  double mass_of(int i, const int* body, const double* body_mass) const noexcept {
+    return body != nullptr && body[i] >= 0 ? body_mass[body[i]] : atom->rmass[i];
+  }
 
  private:
   enum class motion { none, wiggle, translate };
@@ -181,6 +190,7 @@ class wall_fix_base : public LAMMPS_NS::Fix {
   tally local_;
   tally global_;
   bool reduced_ = false;
+  bool registered_ = false;  // register_with_atoms() done (the destructor undoes it)
 };
 
 }  // namespace cohesive_lammps

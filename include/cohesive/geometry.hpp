@@ -105,10 +105,11 @@ COHESIVE_HD COHESIVE_INLINE auto positive_infinite(const V& x) noexcept {
 }
 
 /// harmonic_finite, where an infinite b (or a) gives the other one (a wall, a frozen grain).
-template <class Scalar>
-COHESIVE_HD COHESIVE_INLINE Scalar harmonic(Scalar a, Scalar b) noexcept {
-  const Scalar h = harmonic_finite(a, b);
-  return positive_infinite(b) ? a : (positive_infinite(a) ? b : h);
+/// V is the scalar or a lane type.
+template <class V>
+COHESIVE_HD COHESIVE_INLINE V harmonic(const V& a, const V& b) noexcept {
+  const V h = harmonic_finite(a, b);
+  return choose(positive_infinite(b), a, choose(positive_infinite(a), b, h));
 }
 
 }  // namespace detail
@@ -148,9 +149,10 @@ struct basic_geometry {
 /// The geometry from the differences d = x_i − x_j and Δv = v_i − v_j, into g (a
 /// contact_geometry for a scalar, a lane geometry for lanes), with the formulas of the header
 /// comment as Eigen's vector expressions (lanes.hpp's lane vectors for lanes). The common path:
-/// tiny < |d|² < huge, and finite masses. For a scalar the rest is handled in place (|d| by
-/// stable_norm, n = e_x at coincident centres, an infinite mass by the wall limit); lanes off
-/// the common path are returned as a mask, for the caller to take through the scalar code.
+/// tiny < |d|² < huge. An infinite mass (a frozen grain) gives the other one as m_eff, in lanes
+/// as in the scalar code. For a scalar the rest is handled in place (|d| by stable_norm, n = e_x
+/// at coincident centres); lanes off the common path are returned as a mask, for the caller to
+/// take through the scalar code.
 template <class V, class Vector, class Angular, class Geometry>
 COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(const Vector& d, const Vector& dv,
                                                       const Angular& w_i, const Angular& w_j,
@@ -164,7 +166,7 @@ COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(const Vector& d, const Ve
       V(square_range<S>::tiny()) < sum && sum < V(square_range<S>::huge());
   V r = sqrt(sum);
   g.normal = d * (V(1) / r);  // one division for all components
-  mask_of<V> rare = !in_range || positive_infinite(mass_i) || positive_infinite(mass_j);
+  mask_of<V> rare = !in_range;
   if constexpr (!is_lanes<V>::value) {
     if (!in_range) {  // |d|² under- or overflowed: the scaled norm (math.hpp)
       r = stable_norm_scaled(d, sum);
@@ -183,13 +185,8 @@ COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(const Vector& d, const Ve
   g.overlap_rate = -vn;
   g.tangential_velocity = vc - vn * g.normal;
   g.relative_rotation = w_i - w_j;
-  if constexpr (is_lanes<V>::value) {
-    g.effective_radius = harmonic_finite(radius_i, radius_j);
-    g.effective_mass = harmonic_finite(mass_i, mass_j);
-  } else {
-    g.effective_radius = harmonic(radius_i, radius_j);
-    g.effective_mass = harmonic(mass_i, mass_j);
-  }
+  g.effective_radius = harmonic(radius_i, radius_j);
+  g.effective_mass = harmonic(mass_i, mass_j);  // (an infinite mass: a frozen grain)
   return rare;
 }
 

@@ -9,7 +9,8 @@
 // composition has lane kernels (batch.hpp), and the results added pair after pair in the order
 // of the list, so pairs may share atoms in any order and each atom's sum adds the same per-pair
 // values in the same order as the scalar loop. A lane off the common path (coincident centres,
-// |d|² out of the squares' range, a NaN, an infinite mass) goes through the scalar code.
+// |d|² out of the squares' range, a NaN) goes through the scalar code; an infinite mass (a frozen
+// grain) stays in lanes, with m_eff the other mass, as in the scalar code.
 // (docs/embedding.md, "Many contacts at once".)
 #pragma once
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check (i) of docs/lammps.md: a grain dropped on a flat wall (wall_drop.in: R = 1 mm, 20 um gap,
+# Check (W1) of docs/lammps.md: a grain dropped on a flat wall (wall_drop.in: R = 1 mm, 20 um gap,
 # v0 = 0.05 m/s, no gravity, Hertzian DMT with E = 1e7 Pa, nu = 0.3, gamma = 0.05 J/m^2 per
 # surface, eta_n0 = 5e7 1/(s m), dt = 1e-7 s, 12000 steps) with Debian's `fix wall/gran granular
 # dmt ... damping viscoelastic` and with fix cohesive/wall; gap and velocity compared every 50

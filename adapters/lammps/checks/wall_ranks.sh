@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check (k) of docs/lammps.md: the grain-wall histories of fix cohesive/wall travel with their
+# Check (W3) of docs/lammps.md: the grain-wall histories of fix cohesive/wall travel with their
 # atoms. wall_slide.in throws four grains along a wiggling wall; each slides, spins up and rolls
 # with its tangential spring loaded, and crosses x = 0, the boundary between two ranks. Compared,
 # every 500 steps, positions (scaled by R), velocities (by 0.05 m/s) and spins (by 50 rad/s):

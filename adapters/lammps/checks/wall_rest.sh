@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check (j) of docs/lammps.md: a grain released with a small overlap on a flat wall, no gravity
+# Check (W2) of docs/lammps.md: a grain released with a small overlap on a flat wall, no gravity
 # (wall_rest.in), comes to rest at the law's equilibrium overlap with R_eff = R (the wall's
 # limit R_j -> infinity) and the wall of the grain's own material:
 #   dmt_hertz  delta_eq = (N_c/k_n)^(2/3), k_n = (4/3) E/(2(1 - nu^2)) sqrt(R), N_c = 4 pi gamma R

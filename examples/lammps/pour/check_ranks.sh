@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check (l) of docs/lammps.md: in.pour on 1 and on 2 ranks (the two ranks side by side, the pile
+# Check (P) of docs/lammps.md: in.pour on 1 and on 2 ranks (the two ranks side by side, the pile
 # across their boundary). What can be compared, and how closely:
 #   - the grains inserted, exactly: fix pour draws every grain (place, diameter, velocity) from
 #     one random stream that all ranks share, and tests it for overlap against the grains in
