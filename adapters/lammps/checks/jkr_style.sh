@@ -4,7 +4,8 @@
 # four numbers, in two cases: a rebound (each sphere at 0.05 m/s, from a 20 um gap: the contact
 # forms at touch, is held in tension below delta = 0 and breaks at -delta_c) and a capture (each
 # at 0.004 m/s, 1 um gap, below the sticking velocity: the pair stays in contact, oscillating,
-# for the rest of the 12000 steps).
+# for the rest of the 12000 steps); and the rebound re-neighboured at every step (the held
+# contact must survive each rebuild of the list).
 #
 # Tolerance: both runs integrate with the same fix nve/sphere and time step, and the two forces
 # are the same closed forms (E* = E/(2(1 - nu^2)), pull-off 3 pi gamma R*, a(delta) by Cardano,
@@ -46,6 +47,15 @@ for case in "rebound 0.05 2.0e-5" "capture 0.004 1.0e-6"; do
              print (n >= 240 && dx <= 1e-12 && dv <= 1e-12 && outcome) ? 1 : 0 }')
   [ "$pass" = 1 ] || ok=0
 done
+# The rebound again with a re-neighbouring at every step: the contact, held in tension below
+# delta = 0 down to -delta_c, must survive every rebuild of the list (its history, the "held"
+# flag, goes through pre_exchange and post_neighbor each time; a lost flag would let go at
+# delta = 0, where a fresh JKR contact does not form): the same trajectory as LAMMPS's.
+# (Tried: with the histories not restored after a rebuild the velocity differs by 9e-3 v0.)
+"$ours" -in "$deck" -var model cohesive -var check no -var out jkr_rebuilt_cohesive.txt -log none -screen none
+read -r nr rx rv < <(compare jkr_rebound_lammps.txt jkr_rebuilt_cohesive.txt 0.05)
+echo "rebound, re-neighboured at every step: LAMMPS granular jkr vs cohesive/jkr: $nr samples, max |d sep|/2R = $rx, max |d v1|/v0 = $rv"
+awk -v n="$nr" -v dx="$rx" -v dv="$rv" 'BEGIN { exit !(n >= 240 && dx <= 1e-12 && dv <= 1e-12) }' || ok=0
 "$ours" -in "$deck" -var model cohesive -var gam 0.025 -var out jkr_control.txt -log none -screen none
 read -r nc cx cv < <(compare jkr_rebound_lammps.txt jkr_control.txt 0.05)
 echo "control (gamma read as work of adhesion): max |d sep|/2R = $cx, max |d v1|/v0 = $cv"
