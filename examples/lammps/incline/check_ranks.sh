@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check (m) of docs/lammps.md: in.incline (720 cohesive grains flowing down a rough incline at
+# Check (I) of docs/lammps.md: in.incline (720 cohesive grains flowing down a rough incline at
 # 25 degrees, 400000 steps) on 1 and on 2 ranks. What can be compared, and how closely:
 #   - the grains, exactly: none is lost on either run (720 flowing grains at the end).
 #   - the flow, statistically only: the flow is chaotic, and near its stopping angle (at 22
