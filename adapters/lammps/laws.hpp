@@ -114,6 +114,22 @@ inline cohesive::jkr_hooke<double> hooke(double stiffness, double damping) {
   return cohesive::jkr_hooke<double>(stiffness, 0.0, damping);
 }
 
+/// What the traits of a law with material constants (pair_law.hpp: Normal::material,
+/// Normal::at_radius) share: the material validated once, and each contact's law from its R*.
+template <class Normal>
+struct material_law {
+  using normal_type = Normal;
+  using material = typename Normal::material;
+  /// m, validated (throws cohesive::invalid_parameter naming the field).
+  static material checked(const material& m) {
+    (void)cohesive::pair_law<Normal>(m);
+    return m;
+  }
+  static Normal at_radius(const material& m, double effective_radius) noexcept {
+    return Normal::at_radius(m, effective_radius);
+  }
+};
+
 // ---- the laws of Mandal, Nicolas & Pouliquen (PNAS 2020) ------------------------------------
 
 /// cohesive/jkr_hooke: N = k_n δ − sqrt(4 N_c k_n δ) + m_eff γ_n δ̇ (main text of Mandal et al.
@@ -142,12 +158,10 @@ struct jkr_hooke_law {
 /// k_n = (4/3) E_eff sqrt(R_eff), N_c = 4πγR_eff (γ per surface), γ_n = η_n0 sqrt(R_eff)
 /// (dmt_hertz::at_radius). The stored coefficients are {E_eff of the self pair, η_n0, ν, γ}.
 /// Mixing: mix_elastic (E_eff exact, η_n0 and γ geometric).
-struct dmt_hertz_law {
-  using normal_type = cohesive::dmt_hertz<double>;
+struct dmt_hertz_law : material_law<cohesive::dmt_hertz<double>> {
   static constexpr const char* name = "cohesive/dmt_hertz";
   static constexpr const char* usage = "E eta_n0 nu gamma";
   static constexpr int normal_count = 4;
-  using material = normal_type::material;
   static std::array<double, 4> normalise(const std::array<double, 4>& c) {
     return with_effective_modulus(c);
   }
@@ -156,12 +170,7 @@ struct dmt_hertz_law {
   }
   /// {E_eff, γ per surface, η_n0}, validated.
   static material make_material(const std::array<double, 4>& c) {
-    const material m{c[0], cohesive::surface_energy<double>::per_surface(c[3]), c[1]};
-    (void)cohesive::pair_law<normal_type>(m);
-    return m;
-  }
-  static normal_type at_radius(const material& m, double effective_radius) noexcept {
-    return normal_type::at_radius(m, effective_radius);
+    return checked({c[0], cohesive::surface_energy<double>::per_surface(c[3]), c[1]});
   }
 };
 
@@ -195,8 +204,7 @@ struct dmt_hooke_hysteretic_law {
 /// with `damping viscoelastic`, in its order (jkr_detachment::force_minimum, LAMMPS's break).
 /// The stored coefficients are {E_eff of the self pair, η_n0, ν, γ}. Mixing: mix_elastic
 /// (E_eff exact, η_n0 and γ geometric), as LAMMPS's mix_stiffnessE and mix_geom.
-struct jkr_law {
-  using normal_type = cohesive::jkr<double>;
+struct jkr_law : material_law<cohesive::jkr<double>> {
   static constexpr const char* name = "cohesive/jkr";
   static constexpr const char* usage = "E eta_n0 nu gamma";
   static constexpr int normal_count = 4;
@@ -207,7 +215,6 @@ struct jkr_law {
       "pair cohesive/jkr is now the full JKR theory (jkr.hpp; pair_coeff I J E eta_n0 nu gamma "
       "tangential ..., the parameters of pair granular's jkr): the Hookean-JKR law with "
       "pair_coeff I J kn Nc gamma_n is pair_style cohesive/jkr_hooke";
-  using material = normal_type::material;
   static std::array<double, 4> normalise(const std::array<double, 4>& c) {
     return with_effective_modulus(c);
   }
@@ -216,13 +223,8 @@ struct jkr_law {
   }
   /// {E_eff, γ per surface, η_n0, force_minimum}, validated (check_material: γ > 0 here).
   static material make_material(const std::array<double, 4>& c) {
-    const material m{c[0], cohesive::surface_energy<double>::per_surface(c[3]), c[1],
-                     cohesive::jkr_detachment::force_minimum};
-    (void)cohesive::pair_law<normal_type>(m);
-    return m;
-  }
-  static normal_type at_radius(const material& m, double effective_radius) noexcept {
-    return normal_type::at_radius(m, effective_radius);
+    return checked({c[0], cohesive::surface_energy<double>::per_surface(c[3]), c[1],
+                    cohesive::jkr_detachment::force_minimum});
   }
 };
 
@@ -232,23 +234,16 @@ struct jkr_law {
 /// the `exact` update of δ_max on the adhesive line (the library's default). k2 is the
 /// stiffness k̂_2 (LIGGGHTS's UnloadingStiffness is the ratio k̂_2/k_1). Mixing: geometric means
 /// of k_1, k̂_2, k_c, φ_f, γ_n (k̂_2 > k_1 is kept); MercuryDPM's default would be harmonic.
-struct luding_law {
-  using normal_type = cohesive::luding<double>;
+struct luding_law : material_law<cohesive::luding<double>> {
   static constexpr const char* name = "cohesive/luding";
   static constexpr const char* usage = "k1 k2 kc phi_f gamma_n";
   static constexpr int normal_count = 5;
-  using material = normal_type::material;
   static std::array<double, 5> normalise(const std::array<double, 5>& c) { return c; }
   static std::array<double, 5> mix(const std::array<double, 5>& a, const std::array<double, 5>& b) {
     return geometric_means(a, b);
   }
   static material make_material(const std::array<double, 5>& c) {
-    const material m{c[0], c[1], c[2], c[3], c[4], cohesive::luding_update::exact};
-    (void)cohesive::pair_law<normal_type>(m);
-    return m;
-  }
-  static normal_type at_radius(const material& m, double effective_radius) noexcept {
-    return normal_type::at_radius(m, effective_radius);
+    return checked({c[0], c[1], c[2], c[3], c[4], cohesive::luding_update::exact});
   }
 };
 

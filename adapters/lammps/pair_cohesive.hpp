@@ -36,6 +36,7 @@
 #include "cohesive/errors.hpp"
 #include "cohesive/tangential.hpp"
 #include "contact_history_fix.hpp"
+#include "grain_masses.hpp"
 #include "lammps_headers.hpp"
 #include "laws.hpp"
 #include "pair_kernels.hpp"
@@ -142,19 +143,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       error->message(FLERR, std::string("pair ") + Law::name + ": batch kernel " + kernel_name_);
       reported_kernel_ = true;
     }
-    // A grain of a `fix freeze` group does not move: against it, m_eff is the moving partner's
-    // mass (as LAMMPS's granular styles take it), i.e. the frozen grain's mass is infinite.
-    frozen_groupbit_ = 0;
-    const int ifreeze = modify->find_fix_by_style("^freeze");
-    if (ifreeze >= 0) frozen_groupbit_ = modify->fix[ifreeze]->groupbit;
-    // A grain of a rigid body (fix rigid, rigid/small, ...: the first fix with rigid_flag) has
-    // the body's mass, as in LAMMPS's granular styles (their mass_rigid).
-    rigid_ = nullptr;
-    for (int k = 0; k < modify->nfix; ++k)
-      if (modify->fix[k]->rigid_flag) {
-        rigid_ = modify->fix[k];
-        break;
-      }
+    // Frozen grains are infinitely heavy, a rigid body's grains have its mass (grain_masses.hpp).
+    frozen_groupbit_ = frozen_groupbit(modify);
+    rigid_ = rigid_bodies(modify);
   }
 
   double init_one(int i, int j) override {

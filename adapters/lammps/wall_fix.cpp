@@ -13,6 +13,7 @@
 #include "cohesive/geometry.hpp"
 #include "cohesive/tangential.hpp"
 #include "domain.h"
+#include "grain_masses.hpp"
 #include "laws.hpp"
 
 namespace cohesive_lammps {
@@ -143,18 +144,10 @@ void wall_fix_base::init() {
     fail(where + " needs atom_style sphere");
   if (LAMMPS_NS::utils::strmatch(update->integrate_style, "^respa"))
     fail(where + " does not support run_style respa");
-  // A grain of a `fix freeze` group is left alone (pair_cohesive.hpp finds the group so).
-  frozen_groupbit_ = 0;
-  const int ifreeze = modify->find_fix_by_style("^freeze");
-  if (ifreeze >= 0) frozen_groupbit_ = modify->fix[ifreeze]->groupbit;
-  // A grain of a rigid body has the body's mass (the first fix with rigid_flag), as fix
-  // wall/gran and pair_cohesive.hpp take it.
-  rigid_ = nullptr;
-  for (int k = 0; k < modify->nfix; ++k)
-    if (modify->fix[k]->rigid_flag) {
-      rigid_ = modify->fix[k];
-      break;
-    }
+  // A grain of a `fix freeze` group is left alone; a grain of a rigid body has the body's mass
+  // (grain_masses.hpp).
+  frozen_groupbit_ = frozen_groupbit(modify);
+  rigid_ = rigid_bodies(modify);
 }
 
 std::array<wall_fix_base::wall_state, wall_fix_base::wall_count> wall_fix_base::walls_now() const {
