@@ -57,6 +57,7 @@
 #include "cohesive/material.hpp"
 #include "cohesive/mixing.hpp"
 #include "cohesive/pair_law.hpp"
+#include "cohesive/pairs.hpp"
 
 namespace cohesive_lammps {
 
@@ -481,6 +482,20 @@ typename Law::normal_type law_between(const typename Law::material& m, double ra
     return Law::at_radius(m, effective_radius);
   }
 }
+
+/// Whether the batch kernels build Law's normal law in lanes from each contact's R*
+/// (Normal::law_at_radius, pairs.hpp's per_radius_contact): a size distribution then runs in
+/// lanes. Not for a law that needs both radii (at_radii).
+template <class Law, class = void>
+struct takes_per_radius : std::false_type {};
+template <class Law>
+struct takes_per_radius<Law, std::enable_if_t<cohesive::detail::has_lane_law_at_radius<
+                                 typename Law::normal_type>::value>>
+    : std::bool_constant<!has_at_radii<Law>::value &&
+                         std::is_same<typename Law::material,
+                                      typename Law::normal_type::material>::value> {};
+template <class Law>
+constexpr bool per_radius_lanes = takes_per_radius<Law>::value;
 
 /// Every law above, in the order the styles are registered (register_styles.cpp); the pair
 /// styles and fix cohesive/wall are made for each. `name` is each law's one canonical name.

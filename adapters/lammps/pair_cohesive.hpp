@@ -591,10 +591,11 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     batch.tangential[1] = c.tangential.damping;
     batch.tangential[2] = c.tangential.friction;
     batch.limit = static_cast<int>(c.tangential.limit);
-    // (a law that is the same at every radius takes any: its grains may have a size
-    // distribution, and batch_radius_ then holds NaN)
+    // (a law that is the same at every radius, or built per contact, takes any: its grains may
+    // have a size distribution, and batch_radius_ then holds NaN)
     batch.radius_i = radius_free ? 1.0 : batch_radius_[static_cast<std::size_t>(ti)];
     batch.radius_j = radius_free ? 1.0 : batch_radius_[static_cast<std::size_t>(tj)];
+    batch.per_radius = per_radius ? 1 : 0;
     batch.effective_radius = cohesive::effective_radius(batch.radius_i, batch.radius_j);
     batch.count = n;
     batch.first = first;
@@ -628,6 +629,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     const std::array<double, Law::normal_count> unit = probe_coefficients();
     probe.normal = unit.data();
     probe.radius_i = probe.radius_j = 2.0;
+    probe.per_radius = per_radius ? 1 : 0;
     probe.effective_radius = 1.0;
     if (!k(probe)) return;  // no lanes for this law
     kernel_ = k;
@@ -665,9 +667,11 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     }
   }
   static constexpr std::size_t law_index = find_law();
-  /// Whether the law is the same at every radius (the Hookean laws): the batch kernel then takes
-  /// the contacts of every size.
-  static constexpr bool radius_free = same_at_every_radius<Law>::value;
+  /// Whether the batch kernel takes the contacts of every size: the law is the same at every
+  /// radius (the Hookean laws), or the kernel builds it in lanes from each contact's R*
+  /// (dmt_hertz: per_radius_lanes).
+  static constexpr bool per_radius = per_radius_lanes<Law>;
+  static constexpr bool radius_free = same_at_every_radius<Law>::value || per_radius;
 
   cohesive_lammps_kernels::kernel kernel_ = nullptr;
   const char* kernel_name_ = "none";

@@ -23,7 +23,8 @@
 
 namespace cohesive_lammps_kernels {
 
-/// One batch: the contacts of one type pair, all of the same radii, in a half list.
+/// One batch: the contacts of one type pair, all of the same radii (or, per_radius, of any), in
+/// a half list.
 struct pair_batch {
   std::size_t law;             ///< the law's index in cohesive_lammps::all_laws
   const double* normal;        ///< its normalised pair_coeff parameters (Law::normalise)
@@ -31,6 +32,7 @@ struct pair_batch {
   int limit;                   ///< cohesive::coulomb_limit, as an int
   double radius_i, radius_j;   ///< the radii of every contact's atoms i and j
   double effective_radius;     ///< and its R_eff
+  int per_radius;              ///< 1: each contact's law from its own R_eff (radii ignored)
   std::size_t count;           ///< contacts
   const int* first;            ///< atom i of each contact
   const int* second;           ///< atom j

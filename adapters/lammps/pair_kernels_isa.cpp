@@ -52,6 +52,15 @@ bool run(const pair_batch& b) noexcept {
       const cohesive::batch_atoms<double, 3> atoms{b.position, b.velocity, b.angular_velocity,
                                                    b.radius,   b.mass,     b.force,
                                                    b.torque};
+      if constexpr (per_radius_lanes<Law>) {
+        if (b.per_radius != 0) {  // a size distribution: each contact's law from its own R*
+          const cohesive::per_radius_contact<normal_type, tangential_type> source{
+              Law::make_material(c), law.tangential()};
+          cohesive::batch_evaluate_pairs(source, b.count, b.first, b.second, atoms, b.dt, arrays);
+          return true;
+        }
+      }
+      if (b.per_radius != 0) return false;
       cohesive::batch_evaluate_pairs(law, b.count, b.first, b.second, atoms, b.dt, arrays);
       return true;
     } catch (...) {

@@ -5,8 +5,9 @@
 # BUILD_DIR/adapters/lammps/lmp_cohesive runs same_process.in: yardstick.in (8788 spheres, 52728
 # contacts, newton on) with `pair_style granular dmt ... linear_history` and then with
 # cohesive/dmt_hertz (tangential spring with history), in one process, `timer full`; twice per
-# repeat: a deck whose contacts slide (yardstick.in's spins) and one whose contacts stick
-# (temp 1e-9, spin 0). The library's batch kernel is the one the CPU runs best (pair_kernels.hpp),
+# repeat: a deck whose contacts slide (yardstick.in's spins), one whose contacts stick
+# (temp 1e-9, spin 0), and the sliding deck with diameters uniform in 0.99-1 (poly: each contact
+# its own R*, every lattice neighbour still touching). The library's batch kernel is the one the CPU runs best (pair_kernels.hpp),
 # and again capped at avx2 and at sse2 (COHESIVE_LAMMPS_ISA), each cap in its own process with its
 # own LAMMPS run. Printed: per deck and kernel the medians over the repeats of LAMMPS's and the
 # library's Pair time per contact per step (CPU time: wall time x %CPU, robust to a shared
@@ -20,16 +21,16 @@ ours=$build/adapters/lammps/lmp_cohesive
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-decks="slide:0.001:0.05 stick:1e-9:0"
+decks="slide:0.001:0.05:0 stick:1e-9:0:0 poly:0.001:0.05:0.01"
 isas="auto avx2 sse2"
 for r in $(seq "$repeats"); do
   for d in $decks; do
-    name=${d%%:*}; rest=${d#*:}; temp=${rest%%:*}; spin=${rest#*:}
+    IFS=: read -r name temp spin poly <<< "$d"
     for isa in $isas; do
       log=$name.$isa.$r.log
       if [ "$isa" = auto ]; then unset COHESIVE_LAMMPS_ISA; else export COHESIVE_LAMMPS_ISA=$isa; fi
       "$ours" -in "$here/same_process.in" -var here "$here" -var models dmt_history cohesive_dmt_hertz \
-        -var newton on -var timer full -var steps "$steps" -var temp "$temp" -var spin "$spin" \
+        -var newton on -var timer full -var steps "$steps" -var temp "$temp" -var spin "$spin" -var poly "$poly" \
         -log "$log" -screen none
       unset COHESIVE_LAMMPS_ISA
       # per run: Pair wall x %CPU / (steps x contacts); the contacts of the run's last thermo line

@@ -102,11 +102,19 @@ class dmt_hertz : public detail::scalar_kernels<dmt_hertz<Scalar>, Scalar, state
   }
   /// The law of a pair of effective radius R* (> 0, finite: not checked here).
   COHESIVE_HD static dmt_hertz at_radius(const material& m, Scalar effective_radius) noexcept {
+    return law_at_radius(m, effective_radius);
+  }
+  /// The same on a value type V: for lanes of R*, a law whose parameters are lanes (the batch
+  /// drivers' contacts of a size distribution, pairs.hpp), lane by lane at_radius's bits.
+  template <class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+  COHESIVE_HD static dmt_hertz<V> law_at_radius(const material& m,
+                                                const V& effective_radius) noexcept {
     using std::sqrt;
-    return dmt_hertz(params{hertz_stiffness(m.effective_modulus, effective_radius),
+    return dmt_hertz<V>(typename dmt_hertz<V>::params{
+                            hertz_stiffness(m.effective_modulus, effective_radius),
                             dmt_pull_off_force(effective_radius, m.energy),
-                            m.viscoelastic_coefficient * sqrt(effective_radius)},
-                     detail::unchecked_t{});
+                            V(m.viscoelastic_coefficient) * sqrt(effective_radius)},
+                        detail::unchecked_t{});
   }
 
   /// The same law for one R*, validated (the name every law of this library shares).

@@ -149,8 +149,8 @@ struct basic_geometry {
 /// The geometry from the differences d = x_i − x_j and Δv = v_i − v_j, into g (a
 /// contact_geometry for a scalar, a lane geometry for lanes), with the formulas of the header
 /// comment as Eigen's vector expressions (lanes.hpp's lane vectors for lanes). The common path:
-/// tiny < |d|² < huge. An infinite mass (a frozen grain) gives the other one as m_eff, in lanes
-/// as in the scalar code. For a scalar the rest is handled in place (|d| by stable_norm, n = e_x
+/// tiny < |d|² < huge, and a finite m_eff. One infinite mass (a frozen grain) gives the other one
+/// as m_eff, in lanes as in the scalar code. For a scalar the rest is handled in place (|d| by stable_norm, n = e_x
 /// at coincident centres); lanes off the common path are returned as a mask, for the caller to
 /// take through the scalar code.
 template <class V, class Vector, class Angular, class Geometry>
@@ -186,7 +186,10 @@ COHESIVE_HD COHESIVE_INLINE mask_of<V> geometry_kernel(const Vector& d, const Ve
   g.tangential_velocity = vc - vn * g.normal;
   g.relative_rotation = w_i - w_j;
   g.effective_radius = harmonic(radius_i, radius_j);
-  g.effective_mass = harmonic(mass_i, mass_j);  // (an infinite mass: a frozen grain)
+  g.effective_mass = harmonic(mass_i, mass_j);  // (one infinite mass: a frozen grain)
+  // Two infinite masses give an infinite m_eff, whose dashpots the scalar code takes through
+  // its scaled forms: those lanes leave the common path.
+  if constexpr (is_lanes<V>::value) rare = rare || positive_infinite(g.effective_mass);
   return rare;
 }
 

@@ -15,6 +15,7 @@
 #include "config.hpp"
 #include "errors.hpp"
 #include "math.hpp"
+#include "normal_law.hpp"
 
 namespace cohesive {
 
@@ -73,17 +74,18 @@ Scalar effective_mass(Scalar mass_i, Scalar mass_j) noexcept {
 }
 
 /// Hertz stiffness k_n = (4/3) E_eff sqrt(R_eff), so that N = k_n δ^{3/2} (Johnson Eq. 4.23;
-/// LAMMPS `hertz/material` and `dmt`).
-template <class Scalar>
-COHESIVE_HD Scalar hertz_stiffness(Scalar effective_modulus, Scalar effective_radius) noexcept {
+/// LAMMPS `hertz/material` and `dmt`). V: Scalar, or lanes of R_eff (the same bits in each lane).
+template <class Scalar, class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+COHESIVE_HD V hertz_stiffness(Scalar effective_modulus, const V& effective_radius) noexcept {
   using std::sqrt;
-  return Scalar(4) / Scalar(3) * effective_modulus * sqrt(effective_radius);
+  return V(Scalar(4) / Scalar(3) * effective_modulus) * sqrt(effective_radius);
 }
 
 /// DMT pull-off force 4πγR_eff = 2πwR_eff (Derjaguin, Muller & Toporov 1975; LAMMPS `dmt`).
-template <class Scalar>
-COHESIVE_HD Scalar dmt_pull_off_force(Scalar effective_radius, surface_energy<Scalar> energy) noexcept {
-  return Scalar(4) * detail::pi<Scalar>() * energy.gamma() * effective_radius;
+/// V: Scalar, or lanes of R_eff.
+template <class Scalar, class V, std::enable_if_t<detail::is_value_of<V, Scalar>, int> = 0>
+COHESIVE_HD V dmt_pull_off_force(const V& effective_radius, surface_energy<Scalar> energy) noexcept {
+  return V(Scalar(4) * detail::pi<Scalar>() * energy.gamma()) * effective_radius;
 }
 
 /// JKR pull-off force (fixed load) 3πγR_eff = (3/2)πwR_eff (Johnson, Kendall & Roberts 1971;

@@ -37,7 +37,79 @@ struct batch_atoms {
   Scalar* torque;
 };
 
+/// The contacts of a size distribution: each pair's normal law from its own R* (pair_law.hpp:
+/// Normal::material and Normal::at_radius), the tangential part shared. batch_evaluate_pairs
+/// builds the law of every pair, in lanes where the law offers `law_at_radius` on lanes
+/// (dmt_hertz), so that a host with one material and many sizes need not sort its pairs.
+template <class Normal, class Tangential>
+struct per_radius_contact {
+  using scalar_type = typename Normal::scalar_type;
+  using normal_type = Normal;
+  using tangential_type = Tangential;
+  using contact_type = contact<Normal, Tangential>;
+  using history_type = typename contact_type::history_type;
+  typename Normal::material material;  ///< validated by the caller (pair_law's constructor)
+  Tangential tangential;
+  /// The contact of a pair of effective radius R* (noexcept, unchecked).
+  COHESIVE_HD contact_type at(scalar_type effective_radius) const noexcept {
+    return contact_type(Normal::at_radius(material, effective_radius), tangential);
+  }
+};
+
 namespace detail {
+
+/// What the pair loop needs of its contacts: one contact for every pair (`shared`), or each
+/// pair's from its R* (per_radius_contact).
+template <class Source>
+struct contact_source {
+  using contact_type = Source;
+  static constexpr bool per_radius = false;
+  static const Source& scalar_at(const Source& c, typename Source::scalar_type) noexcept {
+    return c;
+  }
+};
+template <class Normal, class Tangential>
+struct contact_source<per_radius_contact<Normal, Tangential>> {
+  using contact_type = contact<Normal, Tangential>;
+  static constexpr bool per_radius = true;
+  static contact_type scalar_at(const per_radius_contact<Normal, Tangential>& c,
+                                typename Normal::scalar_type effective_radius) noexcept {
+    return c.at(effective_radius);
+  }
+};
+
+/// A contact whose normal law is held by value (a law with parameters in lanes, for the lanes
+/// of lane_spring_contact) and whose tangential part is shared.
+template <class NormalLanes, class Tangential>
+struct lane_contact_view {
+  using scalar_type = typename Tangential::scalar_type;
+  using normal_type = NormalLanes;
+  using tangential_type = Tangential;
+  NormalLanes law;
+  const Tangential* shared_tangential;
+  COHESIVE_INLINE const NormalLanes& normal() const noexcept { return law; }
+  COHESIVE_INLINE const Tangential& tangential() const noexcept { return *shared_tangential; }
+};
+
+/// Whether Normal builds its law on lanes of R* (law_at_radius).
+template <class Normal, class = void>
+struct has_lane_law_at_radius : std::false_type {};
+template <class Normal>
+struct has_lane_law_at_radius<
+    Normal, std::void_t<decltype(Normal::law_at_radius(
+                std::declval<const typename Normal::material&>(),
+                std::declval<const lanes<typename Normal::scalar_type>&>()))>> : std::true_type {};
+
+/// Whether the pair loop runs Source's contacts in lanes.
+template <class Source>
+constexpr bool lane_source = [] {
+  if constexpr (contact_source<Source>::per_radius) {
+    return lane_contact<typename contact_source<Source>::contact_type> &&
+           has_lane_law_at_radius<typename Source::normal_type>::value;
+  } else {
+    return lane_contact<Source>;
+  }
+}();
 
 /// One block of pairs gathered into lanes: the differences d = x_i − x_j and Δv = v_i − v_j,
 /// both spins, radii and masses in; the forces and torques out. Small enough for L1 (a 3D
@@ -104,7 +176,9 @@ void pair_one(const Contact& c, pair_block<typename Contact::scalar_type, Dim>& 
   }
   const contact_geometry<S, Dim> g =
       geometry_from_differences<S, Dim>(d, dv, wi, wj, b.ri[k], b.rj[k], b.mi[k], b.mj[k]);
-  store_result(evaluate_with_array_history(c, g, dt, h, pair), b.force, b.ti, b.tj, k);
+  store_result(evaluate_with_array_history(contact_source<Contact>::scalar_at(c, g.effective_radius),
+                                           g, dt, h, pair),
+               b.force, b.ti, b.tj, k);
 }
 
 /// Pairs k … k + width − 1 of a block in lanes: geometry_kernel, then the contact. False,
@@ -143,8 +217,16 @@ COHESIVE_INLINE bool pair_lanes(const Contact& c, const lanes<typename Contact::
   V radius = load_stored_radius<Contact>(h, pair);
   S* const fields[1] = {h.normal_history};
   auto hn = load_history<Normal>(fields, pair);
-  if (any(lane_spring_contact(c, dt, g, hn, xi, radius, force, ti, tj, normal_force)))
-    return false;
+  mask_of<V> rare;
+  if constexpr (contact_source<Contact>::per_radius) {  // each lane's law from its own R*
+    using law_lanes = decltype(Normal::law_at_radius(c.material, g.effective_radius));
+    const lane_contact_view<law_lanes, typename Contact::tangential_type> view{
+        Normal::law_at_radius(c.material, g.effective_radius), &c.tangential};
+    rare = lane_spring_contact(view, dt, g, hn, xi, radius, force, ti, tj, normal_force);
+  } else {
+    rare = lane_spring_contact(c, dt, g, hn, xi, radius, force, ti, tj, normal_force);
+  }
+  if (any(rare)) return false;
   store_lanes<Dim>(xi, force, ti, tj, h.spring, b.force, b.ti, b.tj, pair, k);
   store_stored_radius<Contact>(h, pair, radius);
   store_history<Normal>(fields, pair, hn);
@@ -161,8 +243,7 @@ void pair_loop(const Contact& shared, std::size_t n, const Index* first, const I
   using block_type = pair_block<S, Dim>;
   constexpr std::size_t A = static_cast<std::size_t>(block_type::A), D = Dim;
   constexpr bool in_lanes =
-      lane_contact<Contact> &&
-      std::is_same<Histories, batch_contact_history<S, Dim>>::value;
+      lane_source<Contact> && std::is_same<Histories, batch_contact_history<S, Dim>>::value;
   const Contact c = shared;  // (a local copy: its parameters stay in registers, see batch_force)
   block_type b;
   // The first atom's force and torque are summed in registers while consecutive pairs share it
@@ -223,6 +304,18 @@ void batch_evaluate_pairs(
     const contact<Normal, Tangential>& c, std::size_t n,
     const Index* first, const Index* second,
     const batch_atoms<typename Normal::scalar_type, Dim>& atoms, typename Normal::scalar_type dt,
+    const batch_contact_history<typename Normal::scalar_type, Dim>& h) noexcept {
+  detail::pair_loop(c, n, first, second, atoms, dt, h);
+}
+
+/// The same for the contacts of a size distribution (per_radius_contact): each pair's normal
+/// law from its own R*, in lanes where the law builds itself on lanes of R* (dmt_hertz).
+template <class Normal, class Tangential, int Dim, class Index,
+          std::enable_if_t<detail::is_spring_tangential<Tangential>::value, int> = 0>
+void batch_evaluate_pairs(
+    const per_radius_contact<Normal, Tangential>& c, std::size_t n, const Index* first,
+    const Index* second, const batch_atoms<typename Normal::scalar_type, Dim>& atoms,
+    typename Normal::scalar_type dt,
     const batch_contact_history<typename Normal::scalar_type, Dim>& h) noexcept {
   detail::pair_loop(c, n, first, second, atoms, dt, h);
 }

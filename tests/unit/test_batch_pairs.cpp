@@ -9,6 +9,7 @@
 // Tolerance: 64 eps of the largest |contribution| to an atom's sum times the atom's number of
 // pairs (the two loops round the same operations, up to FMA contraction); bit for bit where
 // there are no packets (long double), which checks the order of the sums.
+#include <cohesive/pair_law.hpp>
 #include <cohesive/pairs.hpp>
 
 #include <catch2/catch.hpp>
@@ -346,4 +347,89 @@ TEMPLATE_TEST_CASE("batch_evaluate_pairs: lanes off make_geometry's common path 
                                              s.radius[extra], s.mass[0], s.mass[extra]);
   CHECK(g0.normal.x() == S(1));
   CHECK(std::isfinite(b.force[3 * extra]));
+}
+
+TEMPLATE_TEST_CASE("batch_evaluate_pairs: a size distribution, each pair's law from its own R*",
+                   "[batch][pairs]", float, double) {
+  using S = TestType;
+  using law = cohesive::dmt_hertz<S>;
+  using tangential = cohesive::cundall_strack<S, 3>;
+  using source = cohesive::per_radius_contact<law, tangential>;
+  // Radii 0.4-0.6 (random_scene), every 29th grain frozen (infinite mass: its pairs stay in
+  // lanes with m_eff the other mass; a pair of two frozen grains, m_eff infinite, takes the
+  // scalar path): E* = 1e5, γ = 0.8 per surface, η_n0 = 3 (LAMMPS dmt's parameters).
+  const typename law::material m{S(1e5), cohesive::surface_energy<S>::per_surface(S(0.8)), S(3)};
+  const source c{cohesive::pair_law<law>(m).material(),
+                 tangential(S(2e4), S(3), S(0.5), cohesive::coulomb_limit::thornton)};
+  STATIC_REQUIRE(cohesive::detail::lane_source<source> ==
+                 cohesive::detail::packet_info<S>::vectorised);
+  const S dt = S(1e-3);
+  scene<S, 3> s = random_scene<S, 3>(300, true, 4711u);
+  for (std::size_t a = 0; a < s.atoms(); a += 29) s.mass[a] = std::numeric_limits<S>::infinity();
+  const std::size_t n = s.first.size();
+  REQUIRE(n > 200);
+  using H = typename source::history_type;
+  std::vector<H> scalar_history(n);
+  history_arrays<S, 3> batch_history(n);
+  std::mt19937 rng(99u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::size_t distinct_radii = 0;
+  for (int step = 0; step < 8; ++step) {
+    for (std::size_t p = 0; p < n; ++p)
+      for (int k = 0; k < 3; ++k) batch_history.spring[k][p] = scalar_history[p].tangential().spring[k];
+    std::fill(s.force.begin(), s.force.end(), S(0.25));
+    std::fill(s.torque.begin(), s.torque.end(), S(-0.125));
+    scene<S, 3> b = s;
+    // The scalar reference: per pair make_geometry, the law at its R*, evaluate (as a host's
+    // scalar loop with pair_law builds it), forces added in list order.
+    for (std::size_t p = 0; p < n; ++p) {
+      const auto i = static_cast<std::size_t>(s.first[p]), j = static_cast<std::size_t>(s.second[p]);
+      const auto g = cohesive::make_geometry<3>(&s.x[3 * i], &s.x[3 * j], &s.v[3 * i], &s.v[3 * j],
+                                                &s.w[3 * i], &s.w[3 * j], s.radius[i], s.radius[j],
+                                                s.mass[i], s.mass[j]);
+      if (p > 0 && s.radius[i] != s.radius[static_cast<std::size_t>(s.first[p - 1])]) ++distinct_radii;
+      const auto r = c.at(g.effective_radius).evaluate(g, dt, scalar_history[p]);
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto e = static_cast<Eigen::Index>(k);
+        s.force[3 * i + k] += r.force[e];
+        s.force[3 * j + k] -= r.force[e];
+        s.torque[3 * i + k] += r.torque_i[e];
+        s.torque[3 * j + k] += r.torque_j[e];
+      }
+    }
+    cohesive::batch_evaluate_pairs(c, n, b.first.data(), b.second.data(), b.view(), dt,
+                                   batch_history.view());
+    // The lanes evaluate the scalar code's expressions: in double the same bits, unless the
+    // compiler fuses multiply-adds in one of the two; float lanes round a few operations of the
+    // geometry and the slider differently (as in the tests above): a few ulp of the largest force.
+#if defined(__FMA__) || defined(__FP_FAST_FMA)
+    const bool exact = false;
+#else
+    const bool exact = std::is_same<S, double>::value;
+#endif
+    const S slack = exact ? S(0) : S(64) * std::numeric_limits<S>::epsilon();
+    S scale = S(1);
+    for (const S f : s.force)
+      if (std::isfinite(f)) scale = std::max(scale, std::fabs(f));
+    // (two frozen grains in contact: m_eff infinite, a NaN force in both loops)
+    const auto same = [&](S a, S b_, S tol) {
+      return a == b_ || (std::isnan(a) && std::isnan(b_)) || std::fabs(a - b_) <= tol;
+    };
+    for (std::size_t a = 0; a < s.atoms(); ++a) {
+      INFO("step " << step << ", atom " << a);
+      for (std::size_t k = 0; k < 3; ++k) {
+        CHECK(same(b.force[3 * a + k], s.force[3 * a + k], slack * scale));
+        CHECK(same(b.torque[3 * a + k], s.torque[3 * a + k], slack * scale));
+      }
+    }
+    for (std::size_t p = 0; p < n; ++p)
+      for (int k = 0; k < 3; ++k) {
+        const S xi = scalar_history[p].tangential().spring[k];
+        CHECK(same(batch_history.spring[k][p], xi, slack * (S(1) + std::fabs(xi))));
+      }
+    for (auto& value : s.x) value += static_cast<S>(0.01 * u(rng));
+    for (auto& value : s.v) value += static_cast<S>(0.05 * u(rng));
+    for (auto& value : s.w) value += static_cast<S>(0.1 * u(rng));
+  }
+  CHECK(distinct_radii > n);  // a size distribution, not one law
 }
