@@ -2,7 +2,9 @@
 # Check (e) of docs/lammps.md: the pair styles' batch kernels (pair_kernels.hpp) give the same
 # bits as their scalar loop. The cohesive block of block.in (3000 steps, re-neighboured, newton
 # off and on, 2 ranks) with the Hookean-JKR and the hysteretic law, and the two-sphere DMT
-# collision of collision.in, and the 8-grain cluster of styles_smoke.in (one type) for every
+# collision of collision.in, the polydisperse DMT gas of poly_gas.in (diameters 0.8-1.2: each
+# contact's law built in lanes from its own R*), and the 8-grain cluster of styles_smoke.in (one
+# type) for every
 # style whose law runs in the kernels, each run with the scalar loop only
 # (COHESIVE_LAMMPS_ISA=none) and with every batch kernel this CPU runs (sse2, avx2, avx512): the
 # final positions and velocities (and spins) of every grain, printed to 17 digits, must be
@@ -50,6 +52,18 @@ for isa in $isas; do
     echo "dmt collision: batch kernel $isa = scalar loop, bit for bit: ok"
   else
     echo "dmt collision: batch kernel $isa differs from the scalar loop: FAIL"; status=1
+  fi
+done
+# the polydisperse gas of poly_gas.in (cohesive/dmt_hertz: each contact's law from its own R* in
+# lanes, per_radius_contact)
+COHESIVE_LAMMPS_ISA=none "$ours" -in "$checks/poly_gas.in" -var model cohesive -var out batch_gas_none.txt -log none -screen none
+for isa in $isas; do
+  COHESIVE_LAMMPS_ISA=$isa "$ours" -in "$checks/poly_gas.in" -var model cohesive -var out batch_gas_$isa.txt \
+    -log none -screen batch_gas_$isa.screen
+  if grep -q "batch kernel $isa" batch_gas_$isa.screen && cmp -s batch_gas_none.txt batch_gas_$isa.txt; then
+    echo "polydisperse dmt gas: batch kernel $isa = scalar loop, bit for bit: ok"
+  else
+    echo "polydisperse dmt gas: batch kernel $isa differs from the scalar loop: FAIL"; status=1
   fi
 done
 # every style on the one-type cluster (the parameters of styles_smoke.sh); a style whose law has
