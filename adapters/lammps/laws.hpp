@@ -47,6 +47,7 @@
 
 #include "cohesive/adhesion_parts.hpp"
 #include "cohesive/adhesive.hpp"
+#include "cohesive/contact.hpp"
 #include "cohesive/dmt_hertz.hpp"
 #include "cohesive/dmt_hooke_hysteretic.hpp"
 #include "cohesive/errors.hpp"
@@ -58,6 +59,7 @@
 #include "cohesive/mixing.hpp"
 #include "cohesive/pair_law.hpp"
 #include "cohesive/pairs.hpp"
+#include "cohesive/tangential.hpp"
 
 namespace cohesive_lammps {
 
@@ -131,27 +133,30 @@ struct material_law {
   }
 };
 
+/// What the traits of a law that does not depend on the pair's radii share (the Hookean laws):
+/// the validated law is its own material, one law for a whole size distribution.
+template <class Normal>
+struct radius_free_law {
+  using normal_type = Normal;
+  using material = Normal;
+  static constexpr bool same_at_every_radius = true;
+  static Normal at_radius(const material& m, double /*effective_radius*/) noexcept { return m; }
+};
+
 // ---- the laws of Mandal, Nicolas & Pouliquen (PNAS 2020) ------------------------------------
 
 /// cohesive/jkr_hooke: N = k_n δ − sqrt(4 N_c k_n δ) + m_eff γ_n δ̇ (main text of Mandal et al.
 /// 2020). Mixing: geometric means of k_n, N_c, γ_n.
-struct jkr_hooke_law {
-  using normal_type = cohesive::jkr_hooke<double>;
+struct jkr_hooke_law : radius_free_law<cohesive::jkr_hooke<double>> {
   static constexpr const char* name = "cohesive/jkr_hooke";
   static constexpr const char* usage = "kn Nc gamma_n";
   static constexpr int normal_count = 3;
-  using material = normal_type;
   static std::array<double, 3> normalise(const std::array<double, 3>& c) { return c; }
   static std::array<double, 3> mix(const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return geometric_means(a, b);
   }
   static material make_material(const std::array<double, 3>& c) {
     return normal_type(c[0], c[1], c[2]);
-  }
-  /// The law does not depend on the pair's radii: one law for a whole size distribution.
-  static constexpr bool same_at_every_radius = true;
-  static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
-    return m;
   }
 };
 
@@ -177,23 +182,16 @@ struct dmt_hertz_law : material_law<cohesive::dmt_hertz<double>> {
 
 /// cohesive/dmt_hooke_hysteretic: N_el = clamp(k'_n (δ − δ_0), k_n δ − N_c, k_n δ) + m_eff γ_n δ̇
 /// (SI 2). Mixing: geometric means of k_n, k'_n, N_c, γ_n (k'_n > k_n is kept).
-struct dmt_hooke_hysteretic_law {
-  using normal_type = cohesive::dmt_hooke_hysteretic<double>;
+struct dmt_hooke_hysteretic_law : radius_free_law<cohesive::dmt_hooke_hysteretic<double>> {
   static constexpr const char* name = "cohesive/dmt_hooke_hysteretic";
   static constexpr const char* usage = "kn kn_unload Nc gamma_n";
   static constexpr int normal_count = 4;
-  using material = normal_type;
   static std::array<double, 4> normalise(const std::array<double, 4>& c) { return c; }
   static std::array<double, 4> mix(const std::array<double, 4>& a, const std::array<double, 4>& b) {
     return geometric_means(a, b);
   }
   static material make_material(const std::array<double, 4>& c) {
     return normal_type(c[0], c[1], c[2], c[3]);
-  }
-  /// The law does not depend on the pair's radii: one law for a whole size distribution.
-  static constexpr bool same_at_every_radius = true;
-  static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
-    return m;
   }
 };
 
@@ -347,26 +345,24 @@ using hertz_sjkr2_law = hertz_sjkr_law_of<cohesive::sjkr_area::linear>;
 /// m_eff γ_n δ̇; MercuryDPM's dissipation is a force per velocity, m_eff γ_n). Mixing: geometric
 /// means of k_n, γ_n, f_0, k_a.
 template <class Adhesion>
-struct hooke_adhesion_law_of {
-  using normal_type = cohesive::with_adhesion<cohesive::jkr_hooke<double>, Adhesion>;
+struct hooke_adhesion_law_of
+    : radius_free_law<cohesive::with_adhesion<cohesive::jkr_hooke<double>, Adhesion>> {
+  using typename radius_free_law<
+      cohesive::with_adhesion<cohesive::jkr_hooke<double>, Adhesion>>::normal_type;
+  using typename radius_free_law<
+      cohesive::with_adhesion<cohesive::jkr_hooke<double>, Adhesion>>::material;
   static constexpr const char* name =
       std::is_same<Adhesion, cohesive::reversible_adhesion<double>>::value
           ? "cohesive/hooke_reversible_adhesion"
           : "cohesive/hooke_irreversible_adhesion";
   static constexpr const char* usage = "kn gamma_n f0 ka";
   static constexpr int normal_count = 4;
-  using material = normal_type;
   static std::array<double, 4> normalise(const std::array<double, 4>& c) { return c; }
   static std::array<double, 4> mix(const std::array<double, 4>& a, const std::array<double, 4>& b) {
     return geometric_means(a, b);
   }
   static material make_material(const std::array<double, 4>& c) {
     return normal_type(hooke(c[0], c[1]), Adhesion(c[2], c[3]));
-  }
-  /// The law does not depend on the pair's radii: one law for a whole size distribution.
-  static constexpr bool same_at_every_radius = true;
-  static normal_type at_radius(const material& m, double /*effective_radius*/) noexcept {
-    return m;
   }
 };
 using hooke_reversible_adhesion_law = hooke_adhesion_law_of<cohesive::reversible_adhesion<double>>;
@@ -453,6 +449,20 @@ struct hertz_liquid_bridge_law {
                        cohesive::liquid_bridge<double>(m.bridge.at(effective_radius),
                                                        cohesive::detail::unchecked_t{}));
   }
+};
+
+/// The contact of a style of Law (the pair styles and fix cohesive/wall): its normal law and
+/// the Cundall–Strack tangential spring, whose history a LAMMPS fix stores as doubles.
+template <class Law>
+struct contact_of {
+  using normal_type = typename Law::normal_type;
+  using tangential_type = cohesive::cundall_strack<double, 3>;
+  using contact_type = cohesive::contact<normal_type, tangential_type>;
+  using history_type = typename contact_type::history_type;
+  static constexpr int history_width = static_cast<int>(sizeof(history_type) / sizeof(double));
+  static_assert(sizeof(history_type) == static_cast<std::size_t>(history_width) * sizeof(double),
+                "the history must be a whole number of doubles");
+  static_assert(std::is_trivially_copyable<history_type>::value, "history is copied as bytes");
 };
 
 /// Whether Law's normal law is the same at every radius (Law::same_at_every_radius).

@@ -27,10 +27,10 @@ std::size_t field_of(const Whole& whole, const Member& member) noexcept {
 
 template <class Law>
 bool run(const pair_batch& b) noexcept {
-  using normal_type = typename Law::normal_type;
-  using tangential_type = cohesive::cundall_strack<double, 3>;
-  using contact_type = cohesive::contact<normal_type, tangential_type>;
-  using history_type = typename contact_type::history_type;
+  using normal_type = typename contact_of<Law>::normal_type;
+  using tangential_type = typename contact_of<Law>::tangential_type;
+  using contact_type = typename contact_of<Law>::contact_type;
+  using history_type = typename contact_of<Law>::history_type;
   constexpr std::size_t normal_fields =
       cohesive::detail::history_fields<typename normal_type::history_type, double>;
   if constexpr (!cohesive::detail::lane_contact<contact_type> || normal_fields > 1) {

@@ -273,14 +273,11 @@ namespace {
 template <class Law>
 class wall_fix final : public wall_fix_base {
  public:
-  using normal_type = typename Law::normal_type;
-  using tangential_type = cohesive::cundall_strack<double, 3>;
-  using contact_type = cohesive::contact<normal_type, tangential_type>;
-  using history_type = typename contact_type::history_type;
-  static constexpr int history_width = static_cast<int>(sizeof(history_type) / sizeof(double));
-  static_assert(sizeof(history_type) == history_width * sizeof(double),
-                "the history must be a whole number of doubles");
-  static_assert(std::is_trivially_copyable<history_type>::value, "history is copied as bytes");
+  using normal_type = typename contact_of<Law>::normal_type;
+  using tangential_type = typename contact_of<Law>::tangential_type;
+  using contact_type = typename contact_of<Law>::contact_type;
+  using history_type = typename contact_of<Law>::history_type;
+  static constexpr int history_width = contact_of<Law>::history_width;
 
   static std::string usage() {
     return std::string("fix ID group ") + wall_fix_style_name + " " + short_name(Law::name) +
