@@ -4,8 +4,8 @@
 #   - the grains, exactly: none is lost on either run (720 flowing grains at the end).
 #   - the flow, statistically only: the flow is chaotic, and near its stopping angle (at 22
 #     degrees the same deck stops: mean velocity 0.11 sqrt(g d) and falling at the end), so the
-#     two runs are two realizations of one flow. Six realizations (1 and 2 ranks, newton on and
-#     off, and four other seeds on 1 rank) gave, averaged over the last quarter of the run, a mean
+#     two runs are two realizations of one flow. Six realizations (the deck on 1 and on 2 ranks,
+#     and on 1 rank with -var seed 101, 202, 303, 404) gave, averaged over the last quarter, a mean
 #     downslope velocity of 0.60 sqrt(g d) with standard deviation 0.046 (7.7%), 534 +- 31 pair
 #     contacts (5.8%) and a mean height of the centres of 3.18 +- 0.06 d (1.9%). The difference of
 #     two realizations has sqrt(2) times that spread; about 4 of its standard deviations are
