@@ -71,7 +71,7 @@ void contact_history_fix::add_partner(int i, double partner_tag, const double* h
 }
 
 void contact_history_fix::pre_exchange() {
-  if (pair_ == nullptr || pair_->list == nullptr || offset_.empty()) return;
+  if (pair_ == nullptr || pair_->list == nullptr || aligned_with_ < 0) return;
   const LAMMPS_NS::tagint* tag = atom->tag;
   const int nlocal = atom->nlocal;
   // newton off: a pair (i, j) with a ghost j is in the lists of both ranks, each files it with
@@ -131,29 +131,24 @@ void contact_history_fix::post_neighbor() {
   nlocal_neigh_ = atom->nlocal;
   nall_neigh_ = atom->nlocal + atom->nghost;
   aligned_with_ = neighbor->lastcall;
-  offset_.assign(as_size(nlocal_neigh_), 0);
   slots_ = 0;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    offset_[as_size(i)] = slots_;
-    slots_ += as_size(list->numneigh[i]);
-  }
+  for (int ii = 0; ii < list->inum; ++ii) slots_ += as_size(list->numneigh[list->ilist[ii]]);
   first_.resize(slots_);
   second_.resize(slots_);
   values_.assign(slots_ * as_size(width_), 0.0);
+  std::size_t slot = 0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
-    const std::size_t base = offset_[as_size(i)];
     const std::vector<double>& known = partners_[as_size(i)];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+    for (int jj = 0; jj < list->numneigh[i]; ++jj, ++slot) {
       const int j = jlist[jj] & NEIGHMASK;
-      first_[base + as_size(jj)] = i;
-      second_[base + as_size(jj)] = j;
+      first_[slot] = i;
+      second_[slot] = j;
       const double partner_tag = static_cast<double>(tag[j]);
       for (std::size_t e = 0; e < known.size(); e += entry_size()) {
         if (known[e] != partner_tag) continue;
-        store(base + as_size(jj), known.data() + e + 1);
+        store(slot, known.data() + e + 1);
         break;
       }
     }
@@ -212,7 +207,6 @@ int contact_history_fix::maxsize_restart() {
 
 double contact_history_fix::memory_usage() {
   double bytes = static_cast<double>(values_.capacity() * sizeof(double) +
-                                     offset_.capacity() * sizeof(std::size_t) +
                                      (first_.capacity() + second_.capacity()) * sizeof(int));
   for (const std::vector<double>& list : partners_)
     bytes += static_cast<double>(list.capacity() * sizeof(double));

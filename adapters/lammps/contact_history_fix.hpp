@@ -6,8 +6,8 @@
 // FixNeighHistory does for pair granular (whose header Debian's liblammps-dev does not ship):
 //
 //   between re-neighbourings   the pairs of the pair style's half list are numbered in list
-//                              order (slot s = first_slot(i) + jj for the jj-th neighbour of i;
-//                              first() and second() hold i and j of each slot), and value k of
+//                              order (first() and second() hold the atoms i and j of each slot,
+//                              the pair loops run over the slots), and value k of
 //                              the history of slot s is field(k)[s]: the fields as arrays, as
 //                              the batch kernels read them (pair_kernels.hpp);
 //   pre_exchange (and post_run) every non-zero history is copied to per-atom partner lists:
@@ -48,8 +48,6 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   /// Called by the pair style in its init_style: the list to follow and the reversal signs.
   void attach(LAMMPS_NS::Pair* pair, const std::vector<double>& reversal);
 
-  /// The slot of local atom i's first neighbour; its jj-th neighbour's is first_slot(i) + jj.
-  std::size_t first_slot(int i) const noexcept { return offset_[static_cast<std::size_t>(i)]; }
   /// Value k of every slot's history.
   double* field(int k) noexcept { return values_.data() + static_cast<std::size_t>(k) * slots_; }
   /// The history of slot s into h[0 … W − 1], and back.
@@ -101,7 +99,6 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   std::vector<double> reversal_;
   std::vector<std::vector<double>> partners_;  // per atom: (tag, W values) per partner
   std::vector<double> values_;                 // W fields of slots_ values
-  std::vector<std::size_t> offset_;            // per local atom: its first slot
   std::vector<int> first_, second_;            // per slot: atoms i and j
   std::size_t slots_ = 0;
   int nlocal_neigh_ = 0;                       // atom->nlocal when the list was built

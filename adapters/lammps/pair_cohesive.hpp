@@ -94,6 +94,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   }
 
   ~pair_cohesive() override {
+    release_prepared();
     delete[] pvector;
     if (modify->find_fix(history_fix_id) >= 0) modify->delete_fix(history_fix_id);
     if (allocated) {
@@ -136,13 +137,10 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     measure_radii();
     attach_history();
     prepare_batch();
-    if (comm->me == 0 && kernel_ != nullptr && !reported_kernel_) {
-      error->message(FLERR, std::string("pair ") + Law::name + ": batch kernel " + kernel_name_);
-      reported_kernel_ = true;
-    }
     // Frozen grains are infinitely heavy, a rigid body's grains have its mass (grain_masses.hpp).
     frozen_groupbit_ = frozen_groupbit(modify);
     rigid_ = rigid_bodies(modify);
+    masses_stale_ = true;
   }
 
   double init_one(int i, int j) override {
@@ -167,6 +165,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     range_[index(i, j)] = range_[index(j, i)] =
         r_eff > 0.0 ? cohesive::interaction_range(
                          models_[index(i, j)]->at(radius_max_[ui], radius_max_[uj], r_eff).normal()) : 0.0;
+    prepare_kernel(i, j);
     return radius_max_[ui] + radius_max_[uj] + range_[index(i, j)];
   }
 
@@ -177,11 +176,11 @@ class pair_cohesive : public LAMMPS_NS::Pair {
            "cohesive/history's post_neighbor (minimize is not supported)");
     const bool advance_history = update->setupflag == 0;
     const double dt = advance_history ? update->dt : 0.0;
-    if (rigid_ != nullptr && neighbor->ago == 0) measure_rigid_masses();
+    measure_masses();
     // The batch kernels take the steps that advance the histories and tally nothing (the
     // energy, the virial and the contact count come from the scalar loop on the steps that ask
     // for them: `compute pair` reads the count on those steps only).
-    if (kernel_ != nullptr && advance_history && evflag == 0) {
+    if (batch_ready() && advance_history && evflag == 0) {
       compute_batch(dt);
       return;
     }
@@ -189,19 +188,16 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     const double* radius = atom->radius;
     const int* type = atom->type;
     double contacts = 0.0;
-    for (int ii = 0; ii < list->inum; ++ii) {
-      const int i = list->ilist[ii];
-      const int* jlist = list->firstneigh[i];
-      const std::size_t first = history_->first_slot(i);
-      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const std::size_t slot = first + static_cast<std::size_t>(jj);
-        if (out_of_reach(x, radius, range_[index(type[i], type[j])], i, j)) {
-          history_->store(slot, fresh_.data());
-          continue;
-        }
-        contacts += evaluate_pair(i, j, slot, dt, advance_history);
+    // The pairs of the list, slot by slot (the history fix's flat copy of the list).
+    const int* first = history_->first();
+    const int* second = history_->second();
+    for (std::size_t slot = 0; slot < history_->slots(); ++slot) {
+      const int i = first[slot], j = second[slot];
+      if (out_of_reach(x, radius, range_[index(type[i], type[j])], i, j)) {
+        history_->store(slot, fresh_.data());
+        continue;
       }
+      contacts += evaluate_pair(i, j, slot, dt, advance_history);
     }
     pvector[0] = contacts;
   }
@@ -442,8 +438,25 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     return atom->rmass[k];
   }
 
-  /// The mass of the rigid body of each owned atom (0 for an atom in none), sent to the ghosts:
-  /// at every re-neighbouring, as LAMMPS's granular styles do (bodies do not change between).
+  /// Where some grains' masses are not their own (frozen grains, rigid bodies): each atom's
+  /// mass in m_eff, owned and ghost, for the kernel. At every re-neighbouring (what it depends
+  /// on changes only then) and at the first step after init (a run may start without one);
+  /// both are the same on every rank, as the forward communication of rigid masses needs.
+  void measure_masses() {
+    const auto nall = static_cast<std::size_t>(atom->nlocal + atom->nghost);
+    if (frozen_groupbit_ == 0 && rigid_ == nullptr) {
+      masses_.clear();
+      return;
+    }
+    if (neighbor->ago != 0 && !masses_stale_) return;
+    masses_stale_ = false;
+    if (rigid_ != nullptr) measure_rigid_masses();
+    masses_.resize(nall);
+    for (std::size_t k = 0; k < nall; ++k) masses_[k] = mass_of(static_cast<int>(k));
+  }
+
+  /// The mass of the rigid body of each owned atom (0 for an atom in none), sent to the ghosts,
+  /// as LAMMPS's granular styles do (bodies do not change between re-neighbourings).
   void measure_rigid_masses() {
     int dim = 0;
     const auto* body = static_cast<const int*>(rigid_->extract("body", dim));
@@ -483,32 +496,28 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     for (int k = 0; k < nall && uniform; ++k)
       uniform = type[k] == type[0] &&
                 (radius_free || radius[k] == batch_radius_[static_cast<std::size_t>(type[k])]);
-    if (uniform && mostly_within_reach(x, radius)) {
+    if (uniform && prepared_at(type[0], type[0]) != nullptr && mostly_within_reach(x, radius)) {
       run_kernel(type[0], type[0], history_->slots(), history_->first(), history_->second(),
                  [&](int k) { return history_->field(k); }, dt);
       return;
     }
     for (batch_bucket& b : buckets_) b.clear();
-    for (int ii = 0; ii < list->inum; ++ii) {
-      const int i = list->ilist[ii];
-      const int* jlist = list->firstneigh[i];
-      const std::size_t first = history_->first_slot(i);
-      const std::size_t ti = static_cast<std::size_t>(type[i]);
-      const bool i_batch = radius_free || radius[i] == batch_radius_[ti];
-      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const std::size_t slot = first + static_cast<std::size_t>(jj);
-        const std::size_t pair_types = index(type[i], type[j]);
-        if (out_of_reach(x, radius, range_[pair_types], i, j)) {
-          history_->store(slot, fresh_.data());
-          continue;
-        }
-        if (i_batch &&
-            (radius_free || radius[j] == batch_radius_[static_cast<std::size_t>(type[j])]))
-          buckets_[pair_types].add(i, j, slot, *history_);
-        else
-          (void)evaluate_pair(i, j, slot, dt, true);
+    const int* first = history_->first();
+    const int* second = history_->second();
+    const auto takes = [&](int k) {
+      return radius_free || radius[k] == batch_radius_[static_cast<std::size_t>(type[k])];
+    };
+    for (std::size_t slot = 0; slot < history_->slots(); ++slot) {
+      const int i = first[slot], j = second[slot];
+      const std::size_t pair_types = index(type[i], type[j]);
+      if (out_of_reach(x, radius, range_[pair_types], i, j)) {
+        history_->store(slot, fresh_.data());
+        continue;
       }
+      if (prepared_at(type[i], type[j]) != nullptr && takes(i) && takes(j))
+        buckets_[pair_types].add(i, j, slot, *history_);
+      else
+        (void)evaluate_pair(i, j, slot, dt, true);
     }
     for (int ti = 1; ti <= atom->ntypes; ++ti)
       for (int tj = 1; tj <= atom->ntypes; ++tj) {
@@ -573,27 +582,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   template <class Fields>
   void run_kernel(int ti, int tj, std::size_t n, const int* first, const int* second,
                   const Fields& field, double dt) {
-    const double* mass = atom->rmass;
-    if (frozen_groupbit_ != 0 || rigid_ != nullptr) {  // frozen: infinite; rigid: the body's
-      const int nall = atom->nlocal + atom->nghost;
-      masses_.resize(static_cast<std::size_t>(nall));
-      for (int k = 0; k < nall; ++k) masses_[static_cast<std::size_t>(k)] = mass_of(k);
-      mass = masses_.data();
-    }
-    const coefficients& c = coefficients_[index(ti, tj)];
+    // frozen grains: infinite; a rigid body's: the body's (measure_masses)
+    const double* mass = masses_.empty() ? atom->rmass : masses_.data();
     cohesive_lammps_kernels::pair_batch batch{};
-    batch.law = law_index;
-    batch.normal = c.normal.data();
-    batch.tangential[0] = c.tangential.stiffness;
-    batch.tangential[1] = c.tangential.damping;
-    batch.tangential[2] = c.tangential.friction;
-    batch.limit = static_cast<int>(c.tangential.limit);
-    // (a law that is the same at every radius, or built per contact, takes any: its grains may
-    // have a size distribution, and batch_radius_ then holds NaN)
-    batch.radius_i = radius_free ? 1.0 : batch_radius_[static_cast<std::size_t>(ti)];
-    batch.radius_j = radius_free ? 1.0 : batch_radius_[static_cast<std::size_t>(tj)];
-    batch.per_radius = per_radius ? 1 : 0;
-    batch.effective_radius = cohesive::effective_radius(batch.radius_i, batch.radius_j);
     batch.count = n;
     batch.first = first;
     batch.second = second;
@@ -606,30 +597,23 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     batch.torque = atom->torque[0];
     batch.dt = dt;
     for (int k = 0; k < history_width; ++k) batch.history[k] = field(k);
-    batch.history_width = history_width;
-    (void)kernel_(batch);  // (prepare_batch made sure this law runs in the kernel)
+    kernel_.run(prepared_at(ti, tj), batch);
   }
 
-  /// Whether the batch kernel runs this law; the radius of each type whose grains all have
-  /// one (NaN for a type with a size distribution: its contacts take the scalar loop).
+  /// The kernel of this CPU, and the radius of each type whose grains all have one (NaN for a
+  /// type with a size distribution: for a law that depends on R* and is not built per contact,
+  /// its contacts take the scalar loop). The type pairs' contacts are prepared at init_one.
   void prepare_batch() {
-    kernel_ = nullptr;
+    release_prepared();
     const int n = atom->ntypes;
-    buckets_.assign(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 1), {});
+    const auto slots = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 1);
+    buckets_.assign(slots, {});
+    prepared_.assign(slots, nullptr);
     batch_radius_.assign(static_cast<std::size_t>(n + 1), std::nan(""));
+    kernel_ = {};
     if (law_index >= std::tuple_size<all_laws>::value) return;
     const char* isa = nullptr;
-    cohesive_lammps_kernels::kernel k = cohesive_lammps_kernels::batch_kernel(&isa);
-    if (k == nullptr) return;
-    cohesive_lammps_kernels::pair_batch probe{};
-    probe.law = law_index;
-    const std::array<double, Law::normal_count> unit = probe_coefficients();
-    probe.normal = unit.data();
-    probe.radius_i = probe.radius_j = 2.0;
-    probe.per_radius = per_radius ? 1 : 0;
-    probe.effective_radius = 1.0;
-    if (!k(probe)) return;  // no lanes for this law
-    kernel_ = k;
+    kernel_ = cohesive_lammps_kernels::batch_kernel(&isa);
     kernel_name_ = isa;
     std::vector<double> smallest(static_cast<std::size_t>(n + 1), HUGE_VAL), largest(smallest.size(), 0.0);
     for (int i = 0; i < atom->nlocal; ++i) {
@@ -644,12 +628,55 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       if (low[t] == high[t] && low[t] > 0.0) batch_radius_[t] = low[t];
   }
 
-  /// Valid coefficients of the first set type pair (for probing the kernel).
-  std::array<double, Law::normal_count> probe_coefficients() const {
-    for (int i = 1; i <= atom->ntypes; ++i)
-      for (int j = i; j <= atom->ntypes; ++j)
-        if (setflag[i][j]) return coefficients_[index(i, j)].normal;
-    return {};
+  /// The kernel's contact of type pair (i, j), from its (mixed) coefficients: once per run, at
+  /// init_one, never in compute(); none where the law has no lane path or the pair's grains
+  /// have no one radius it needs.
+  void prepare_kernel(int i, int j) {
+    const std::size_t at = index(std::min(i, j), std::max(i, j));
+    if (prepared_.size() <= at || kernel_.prepare == nullptr) return;
+    if (prepared_[at] != nullptr) kernel_.release(prepared_[at]);
+    prepared_[at] = nullptr;
+    const double ri = batch_radius_[static_cast<std::size_t>(i)];
+    const double rj = batch_radius_[static_cast<std::size_t>(j)];
+    if (!radius_free && !(ri > 0.0 && rj > 0.0)) return;
+    const coefficients& c = coefficients_[index(i, j)];
+    cohesive_lammps_kernels::law_spec spec{};
+    spec.law = law_index;
+    spec.normal = c.normal.data();
+    spec.tangential[0] = c.tangential.stiffness;
+    spec.tangential[1] = c.tangential.damping;
+    spec.tangential[2] = c.tangential.friction;
+    spec.limit = static_cast<int>(c.tangential.limit);
+    // (a law that is the same at every radius, or built per contact, takes any: its grains
+    // may have a size distribution, and batch_radius_ then holds NaN)
+    spec.radius_i = radius_free ? 1.0 : ri;
+    spec.radius_j = radius_free ? 1.0 : rj;
+    spec.per_radius = per_radius ? 1 : 0;
+    prepared_[at] = kernel_.prepare(spec);
+  }
+
+  /// The kernel's contact of types (ti, tj), or nullptr.
+  const void* prepared_at(int ti, int tj) const noexcept {
+    return prepared_[index(std::min(ti, tj), std::max(ti, tj))];
+  }
+
+  /// Whether any type pair runs in the kernel (and, once, which kernel, on rank 0).
+  bool batch_ready() {
+    const bool ready = std::any_of(prepared_.begin(), prepared_.end(),
+                                   [](const void* p) { return p != nullptr; });
+    if (ready && comm->me == 0 && !reported_kernel_) {
+      error->message(FLERR, std::string("pair ") + Law::name + ": batch kernel " + kernel_name_);
+      reported_kernel_ = true;
+    }
+    return ready;
+  }
+
+  void release_prepared() noexcept {
+    for (void*& p : prepared_)
+      if (p != nullptr) {
+        kernel_.release(p);
+        p = nullptr;
+      }
   }
 
   /// The position of Law in all_laws (its size if absent: no batch kernel).
@@ -670,14 +697,16 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   static constexpr bool per_radius = per_radius_lanes<Law>;
   static constexpr bool radius_free = same_at_every_radius<Law>::value || per_radius;
 
-  cohesive_lammps_kernels::kernel kernel_ = nullptr;
+  cohesive_lammps_kernels::kernel kernel_{};
+  std::vector<void*> prepared_;  // per type pair (i <= j): the kernel's contact, or nullptr
   const char* kernel_name_ = "none";
   bool reported_kernel_ = false;
   std::vector<batch_bucket> buckets_;
   LAMMPS_NS::bigint reach_counted_at_ = -1;  // the list on which mostly_within_reach counted
   bool mostly_within_reach_ = false;
   std::vector<double> batch_radius_;
-  std::vector<double> masses_;
+  std::vector<double> masses_;  // per atom: its mass in m_eff, where some are not their own
+  bool masses_stale_ = true;    // (set at init_style)
   std::array<double, history_width> fresh_{};  // a fresh contact's history: zeros
 
   std::vector<coefficients> coefficients_;

@@ -31,7 +31,7 @@ kernel batch_kernel(const char** isa_name) {
   const char* cap = std::getenv("COHESIVE_LAMMPS_ISA");
   if (cap != nullptr && std::strcmp(cap, "none") == 0) {  // the scalar loop only
     if (isa_name != nullptr) *isa_name = "none";
-    return nullptr;
+    return {nullptr, nullptr, nullptr};
   }
   const isa* chosen = &table[0];
   for (const isa& candidate : table) {

@@ -1,9 +1,10 @@
 // adapters/lammps/pair_kernels.hpp: the pair styles' batch kernels, compiled once per instruction
 // set and chosen when the program starts (docs/lammps.md, "Speed").
 //
-// A pair style gathers the contacts of one type pair whose grains have their type's radius into
-// a `pair_batch` (atom arrays, the pair list, the histories field by field) and hands it to
-// `batch_kernel()`, which runs the library's batch_evaluate_pairs (pairs.hpp) in the widest
+// A pair style has `batch_kernel()` build the contact of each type pair once (`prepare`, from
+// the pair_coeff parameters and the type pair's radii) and then hands it, every step, the
+// contacts of that type pair (atom arrays, the pair list, the histories field by field: a
+// `pair_batch`); the kernel runs the library's batch_evaluate_pairs (pairs.hpp) in the widest
 // SIMD lanes the CPU has: pair_kernels_isa.cpp is compiled three times, for SSE2 (the x86-64
 // baseline, what default flags give), AVX2 and AVX-512 (F + DQ), each with -ffp-contract=off so
 // that no multiply-add is fused: the three give the same bits as the scalar kernels.
@@ -23,16 +24,19 @@
 
 namespace cohesive_lammps_kernels {
 
-/// One batch: the contacts of one type pair, all of the same radii (or, per_radius, of any), in
-/// a half list.
-struct pair_batch {
+/// The contact law of one type pair, as the pair style read it: built once (`prepare`, at
+/// init_one), run every step.
+struct law_spec {
   std::size_t law;             ///< the law's index in cohesive_lammps::all_laws
   const double* normal;        ///< its normalised pair_coeff parameters (Law::normalise)
   double tangential[3];        ///< k_t, γ_t, μ
   int limit;                   ///< cohesive::coulomb_limit, as an int
   double radius_i, radius_j;   ///< the radii of every contact's atoms i and j
-  double effective_radius;     ///< and its R_eff
-  int per_radius;              ///< 1: each contact's law from its own R_eff (radii ignored)
+  int per_radius;              ///< 1: each contact's law from its own R* (radii ignored)
+};
+
+/// One step of the contacts of one type pair, in a half list.
+struct pair_batch {
   std::size_t count;           ///< contacts
   const int* first;            ///< atom i of each contact
   const int* second;           ///< atom j
@@ -45,19 +49,23 @@ struct pair_batch {
   double* torque;
   double dt;
   double* history[8];          ///< the history's doubles, field k of contact p at history[k][p]
-  int history_width;
 };
 
-/// Runs a batch; false (nothing done) where the law has no lane path or its history does not
-/// fit batch_contact_history: the caller then takes the scalar loop.
-using kernel = bool (*)(const pair_batch&) noexcept;
+/// One ISA's kernel: `prepare` builds a type pair's contact (validated coefficients; nullptr
+/// where the law has no lane path, its history does not fit batch_contact_history, or the
+/// spec is not one it takes), `run` runs a step with it, `release` frees it.
+struct kernel {
+  void* (*prepare)(const law_spec&) noexcept;
+  void (*run)(const void* prepared, const pair_batch&) noexcept;
+  void (*release)(void* prepared) noexcept;
+};
 
 kernel kernel_sse2();
 kernel kernel_avx2();
 kernel kernel_avx512();
 
-/// The widest kernel the CPU runs (capped by COHESIVE_LAMMPS_ISA; nullptr for none), and its
-/// name.
+/// The widest kernel the CPU runs (capped by COHESIVE_LAMMPS_ISA; all nullptr for none), and
+/// its name.
 kernel batch_kernel(const char** isa_name = nullptr);
 
 }  // namespace cohesive_lammps_kernels

@@ -8,8 +8,8 @@
 # repeat: a deck whose contacts slide (yardstick.in's spins), one whose contacts stick
 # (temp 1e-9, spin 0), and the sliding deck with diameters uniform in 0.99-1 (poly: each contact
 # its own R*, every lattice neighbour still touching). The library's batch kernel is the one the CPU runs best (pair_kernels.hpp),
-# and again capped at avx2 and at sse2 (COHESIVE_LAMMPS_ISA), each cap in its own process with its
-# own LAMMPS run. Printed: per deck and kernel the medians over the repeats of LAMMPS's and the
+# and again capped at avx2 and at sse2, and with the kernels off (none: the scalar loop)
+# (COHESIVE_LAMMPS_ISA), each cap in its own process with its own LAMMPS run. Printed: per deck and kernel the medians over the repeats of LAMMPS's and the
 # library's Pair time per contact per step (CPU time: wall time x %CPU, robust to a shared
 # machine) and their ratio, the median of the per-process ratios.
 set -euo pipefail
@@ -22,7 +22,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 decks="slide:0.001:0.05:0 stick:1e-9:0:0 poly:0.001:0.05:0.01"
-isas="auto avx2 sse2"
+isas="auto avx2 sse2 none"
 for r in $(seq "$repeats"); do
   for d in $decks; do
     IFS=: read -r name temp spin poly <<< "$d"
@@ -36,6 +36,7 @@ for r in $(seq "$repeats"); do
       # per run: Pair wall x %CPU / (steps x contacts); the contacts of the run's last thermo line
       awk -v deck=$name -v isa=$isa '
         /^ +[0-9]+ +[-0-9.e+]+ +[0-9.]+ *$/ { contacts = $3 }
+        BEGIN { kernel = "scalar" }
         /batch kernel/ { kernel = $5 }
         /^Loop time/ { steps = $9 }
         /^Pair +\|/ { t[++n] = $5 * $11 / 100 / (steps * contacts) * 1e9 }
