@@ -69,6 +69,8 @@ if(COHESIVE_BUILD_TESTS AND COHESIVE_LMP AND COHESIVE_MPIRUN)
            COMMAND bash ${checks}/dmt_collision.sh ${COHESIVE_LMP} $<TARGET_FILE:lmp_cohesive> ${work})
   add_test(NAME lammps_oblique_collision
            COMMAND bash ${checks}/oblique_collision.sh ${COHESIVE_LMP} $<TARGET_FILE:lmp_cohesive> ${work})
+  add_test(NAME lammps_rolling_twisting
+           COMMAND bash ${checks}/rolling_twisting.sh ${COHESIVE_LMP} $<TARGET_FILE:lmp_cohesive> ${work})
   add_test(NAME lammps_jkr_style
            COMMAND bash ${checks}/jkr_style.sh ${COHESIVE_LMP} $<TARGET_FILE:lmp_cohesive> ${work})
   add_test(NAME lammps_styles_smoke
@@ -107,7 +109,8 @@ if(COHESIVE_BUILD_TESTS AND COHESIVE_LMP AND COHESIVE_MPIRUN)
   set_tests_properties(lammps_wall_drop lammps_wall_rest lammps_wall_ranks lammps_pour_ranks
                        PROPERTIES TIMEOUT 120
                        ENVIRONMENT "LSAN_OPTIONS=suppressions=${checks}/lsan.supp:fast_unwind_on_malloc=0")
-  set_tests_properties(lammps_dmt_collision lammps_oblique_collision lammps_block_ranks lammps_clear
+  set_tests_properties(lammps_dmt_collision lammps_oblique_collision lammps_rolling_twisting
+                       lammps_block_ranks lammps_clear
                        lammps_batch_kernels lammps_rigid_collision
                        lammps_poly_gas lammps_jkr_style lammps_styles_smoke
                        PROPERTIES TIMEOUT 120

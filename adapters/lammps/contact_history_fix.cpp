@@ -33,10 +33,31 @@ contact_history_fix::~contact_history_fix() {
 }
 
 void contact_history_fix::attach(LAMMPS_NS::Pair* pair, const std::vector<double>& reversal) {
-  if (reversal.size() != as_size(width_))
-    error->all(FLERR, std::string("fix cohesive/history: the pair style's history width differs"));
   pair_ = pair;
+  if (reversal.size() != as_size(width_)) reshape(as_int(reversal.size()));
   reversal_ = reversal;
+}
+
+// The pair style's parts changed (pair_coeff named other rolling or twisting models between
+// runs, or a restart file was written with others): the values of the stored histories mean
+// other things now, so the contacts start afresh, with a warning where some were held.
+void contact_history_fix::reshape(int width) {
+  int held = 0;
+  for (const std::vector<double>& list : partners_) held |= list.empty() ? 0 : 1;
+  int anywhere = 0;
+  MPI_Allreduce(&held, &anywhere, 1, MPI_INT, MPI_MAX, world);
+  if (anywhere != 0 && comm->me == 0)
+    error->warning(FLERR, "fix cohesive/history: the pair style's history width changed from " +
+                              std::to_string(width_) + " to " + std::to_string(width) +
+                              " (its rolling or twisting parts changed): the contacts' "
+                              "histories start afresh");
+  for (std::vector<double>& list : partners_) list.clear();
+  width_ = width;
+  values_.clear();
+  slots_ = 0;
+  first_.clear();
+  second_.clear();
+  aligned_with_ = -1;
 }
 
 int contact_history_fix::setmask() {
@@ -177,12 +198,13 @@ int contact_history_fix::unpack_exchange(int nlocal, double* buf) {
 }
 
 // Restart record of one atom: its length (LAMMPS's convention for atom->extra), the partner
-// count, then the partner entries.
+// count, the width of each history (which pair_coeff's parts fix), then the partner entries.
 int contact_history_fix::pack_restart(int i, double* buf) {
   const std::vector<double>& list = partners_[as_size(i)];
   buf[1] = static_cast<double>(partner_count(i));
-  std::copy(list.begin(), list.end(), buf + 2);
-  const int n = 2 + as_int(list.size());
+  buf[2] = static_cast<double>(width_);
+  std::copy(list.begin(), list.end(), buf + 3);
+  const int n = 3 + as_int(list.size());
   buf[0] = n;
   return n;
 }
@@ -191,11 +213,13 @@ void contact_history_fix::unpack_restart(int nlocal, int nth) {
   const double* record = atom->extra[nlocal];
   std::size_t m = 0;
   for (int k = 0; k < nth; ++k) m += static_cast<std::size_t>(record[m]);
+  // the width the file was written with (attach compares it with the pair style's)
+  width_ = static_cast<int>(record[m + 2]);
   const std::size_t n = static_cast<std::size_t>(record[m + 1]) * entry_size();
-  partners_[as_size(nlocal)].assign(record + m + 2, record + m + 2 + n);
+  partners_[as_size(nlocal)].assign(record + m + 3, record + m + 3 + n);
 }
 
-int contact_history_fix::size_restart(int nlocal) { return 2 + as_int(partners_[as_size(nlocal)].size()); }
+int contact_history_fix::size_restart(int nlocal) { return 3 + as_int(partners_[as_size(nlocal)].size()); }
 
 int contact_history_fix::maxsize_restart() {
   int most = 0;

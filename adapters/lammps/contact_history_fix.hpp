@@ -1,7 +1,7 @@
 // adapters/lammps/contact_history_fix.hpp: per-contact history for the cohesive/* pair styles.
 //
 // `fix ID all cohesive/history W` (created by the pair style, not by the user) keeps W doubles of
-// history for every pair of the pair style's neighbour list, and carries them across
+// history (W set again by the pair style at each init) for every pair of the pair style's neighbour list, and carries them across
 // re-neighbouring, atom sorting, migration between ranks and restart files, as LAMMPS's own
 // FixNeighHistory does for pair granular (whose header Debian's liblammps-dev does not ship):
 //
@@ -45,7 +45,10 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   contact_history_fix(LAMMPS_NS::LAMMPS* host, int narg, char** arg);
   ~contact_history_fix() override;
 
-  /// Called by the pair style in its init_style: the list to follow and the reversal signs.
+  /// Called by the pair style in its init_style: the list to follow and the reversal signs,
+  /// one per double of a history (their number is the width: the fix takes it, and where it
+  /// differs from the width it held, e.g. pair_coeff's rolling or twisting parts changed
+  /// between runs, the stored histories are dropped with a warning).
   void attach(LAMMPS_NS::Pair* pair, const std::vector<double>& reversal);
 
   /// Value k of every slot's history.
@@ -93,6 +96,7 @@ class contact_history_fix : public LAMMPS_NS::Fix {
     return partners_[static_cast<std::size_t>(i)].size() / entry_size();
   }
   void add_partner(int i, double partner_tag, const double* h, bool reversed);
+  void reshape(int width);
 
   int width_ = 0;
   LAMMPS_NS::Pair* pair_ = nullptr;

@@ -59,7 +59,9 @@
 #include "cohesive/mixing.hpp"
 #include "cohesive/pair_law.hpp"
 #include "cohesive/pairs.hpp"
+#include "cohesive/rolling.hpp"
 #include "cohesive/tangential.hpp"
+#include "cohesive/twisting.hpp"
 
 namespace cohesive_lammps {
 
@@ -140,6 +142,7 @@ struct radius_free_law {
   using normal_type = Normal;
   using material = Normal;
   static constexpr bool same_at_every_radius = true;
+  static constexpr const char* damping = "mass_velocity";  ///< m_eff γ_n δ̇
   static Normal at_radius(const material& m, double /*effective_radius*/) noexcept { return m; }
 };
 
@@ -166,6 +169,7 @@ struct jkr_hooke_law : radius_free_law<cohesive::jkr_hooke<double>> {
 /// Mixing: mix_elastic (E_eff exact, η_n0 and γ geometric).
 struct dmt_hertz_law : material_law<cohesive::dmt_hertz<double>> {
   static constexpr const char* name = "cohesive/dmt_hertz";
+  static constexpr const char* damping = "viscoelastic";
   static constexpr const char* usage = "E eta_n0 nu gamma";
   static constexpr int normal_count = 4;
   static std::array<double, 4> normalise(const std::array<double, 4>& c) {
@@ -205,6 +209,7 @@ struct dmt_hooke_hysteretic_law : radius_free_law<cohesive::dmt_hooke_hysteretic
 /// (E_eff exact, η_n0 and γ geometric), as LAMMPS's mix_stiffnessE and mix_geom.
 struct jkr_law : material_law<cohesive::jkr<double>> {
   static constexpr const char* name = "cohesive/jkr";
+  static constexpr const char* damping = "viscoelastic";
   static constexpr const char* usage = "E eta_n0 nu gamma";
   static constexpr int normal_count = 4;
   /// The former cohesive/jkr (the Hookean-JKR law, now cohesive/jkr_hooke) took this many
@@ -235,6 +240,7 @@ struct jkr_law : material_law<cohesive::jkr<double>> {
 /// of k_1, k̂_2, k_c, φ_f, γ_n (k̂_2 > k_1 is kept); MercuryDPM's default would be harmonic.
 struct luding_law : material_law<cohesive::luding<double>> {
   static constexpr const char* name = "cohesive/luding";
+  static constexpr const char* damping = "mass_velocity";
   static constexpr const char* usage = "k1 k2 kc phi_f gamma_n";
   static constexpr int normal_count = 5;
   static std::array<double, 5> normalise(const std::array<double, 5>& c) { return c; }
@@ -297,6 +303,7 @@ struct hertz_sjkr_law_of {
   using normal_type = cohesive::with_adhesion<cohesive::dmt_hertz<double>, sjkr_part>;
   static constexpr const char* name =
       Area == cohesive::sjkr_area::lens ? "cohesive/hertz_sjkr" : "cohesive/hertz_sjkr2";
+  static constexpr const char* damping = "viscoelastic";
   static constexpr const char* usage = "E eta_n0 nu k_coh";
   static constexpr int normal_count = 4;
   struct material {
@@ -403,6 +410,7 @@ struct hooke_liquid_bridge_law {
   using normal_type =
       cohesive::with_adhesion<cohesive::jkr_hooke<double>, cohesive::liquid_bridge<double>>;
   static constexpr const char* name = "cohesive/hooke_liquid_bridge";
+  static constexpr const char* damping = "mass_velocity";
   static constexpr const char* usage = "kn gamma_n V gamma_l theta eta_l h_min";
   static constexpr int normal_count = 7;
   struct material {
@@ -429,6 +437,7 @@ struct hertz_liquid_bridge_law {
   using normal_type =
       cohesive::with_adhesion<cohesive::dmt_hertz<double>, cohesive::liquid_bridge<double>>;
   static constexpr const char* name = "cohesive/hertz_liquid_bridge";
+  static constexpr const char* damping = "viscoelastic";
   static constexpr const char* usage = "E eta_n0 nu V gamma_l theta eta_l h_min";
   static constexpr int normal_count = 8;
   struct material {
@@ -451,19 +460,45 @@ struct hertz_liquid_bridge_law {
   }
 };
 
-/// The contact of a style of Law (the pair styles and fix cohesive/wall): its normal law and
-/// the Cundall–Strack tangential spring, whose history a LAMMPS fix stores as doubles.
-template <class Law>
+/// The contact of a style of Law (the pair styles and fix cohesive/wall): its normal law, the
+/// Cundall–Strack tangential spring and, where pair_coeff names them, the rolling and twisting
+/// parts (rolling.hpp, twisting.hpp; cohesive::no_part otherwise), whose history a LAMMPS fix
+/// stores as doubles.
+template <class Law, class Rolling = cohesive::no_part, class Twisting = cohesive::no_part>
 struct contact_of {
   using normal_type = typename Law::normal_type;
   using tangential_type = cohesive::cundall_strack<double, 3>;
-  using contact_type = cohesive::contact<normal_type, tangential_type>;
+  using rolling_type = Rolling;
+  using twisting_type = Twisting;
+  using contact_type = cohesive::contact<normal_type, tangential_type, Rolling, Twisting>;
   using history_type = typename contact_type::history_type;
   static constexpr int history_width = static_cast<int>(sizeof(history_type) / sizeof(double));
   static_assert(sizeof(history_type) == static_cast<std::size_t>(history_width) * sizeof(double),
                 "the history must be a whole number of doubles");
   static_assert(std::is_trivially_copyable<history_type>::value, "history is copied as bytes");
 };
+
+/// The rolling and twisting models of pair_coeff's `rolling` and `twisting` keywords, as
+/// pair_style granular names them: `rolling sds k_r gamma_r mu_r`, `twisting sds k_tw gamma_tw
+/// mu_tw`, `twisting marshall` (from the tangential coefficients).
+enum class rolling_model : int { none = 0, sds = 1 };
+enum class twisting_model : int { none = 0, sds = 1, marshall = 2 };
+
+/// The library's part of each model.
+template <rolling_model M>
+using rolling_part = std::conditional_t<M == rolling_model::sds, cohesive::rolling_sds<double, 3>,
+                                        cohesive::no_part>;
+template <twisting_model M>
+using twisting_part = std::conditional_t<
+    M == twisting_model::sds, cohesive::twisting_sds<double>,
+    std::conditional_t<M == twisting_model::marshall, cohesive::twisting_marshall<double>,
+                       cohesive::no_part>>;
+
+/// The damping model of Law in pair_style granular's words (`damping` keyword): each law's
+/// dashpot is one of its own parameters, `mass_velocity` (m_eff γ_n δ̇) or `viscoelastic`
+/// (η_n0 m_eff a δ̇, a the contact radius); Law::damping names it.
+template <class Law>
+constexpr const char* damping_model = Law::damping;
 
 /// Whether Law's normal law is the same at every radius (Law::same_at_every_radius).
 template <class Law, class = void>

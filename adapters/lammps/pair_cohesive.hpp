@@ -1,7 +1,11 @@
 // adapters/lammps/pair_cohesive.hpp: the library's contact laws as LAMMPS pair styles.
 //
 // pair_cohesive<Law> is one LAMMPS pair style for the composition
-// cohesive::contact<Normal, cohesive::cundall_strack<double, 3>> (contact.hpp): make_geometry
+// cohesive::contact<Normal, cohesive::cundall_strack<double, 3>, Rolling, Twisting>
+// (contact.hpp), Rolling and Twisting the parts pair_coeff's `rolling` and `twisting` keywords
+// name (no_part, rolling_sds, twisting_sds, twisting_marshall; one choice for every type pair of
+// the style, which fixes the width of the contact histories; compute() dispatches once per
+// call, with_parts, to the loop compiled for it): make_geometry
 // (geometry.hpp) from LAMMPS's x, v, omega, radius and rmass, then the library's evaluate; the
 // force on i is the result's force, on j its opposite, the torques are torque_i and torque_j.
 // `Law` supplies the style name, the normal-law parameters read by pair_coeff, their mixing, the
@@ -51,6 +55,38 @@ struct tangential_coefficients {
   cohesive::coulomb_limit limit = cohesive::coulomb_limit::thornton;
 };
 
+/// Rolling parameters of one type pair, as `rolling sds k_r gamma_r mu_r` in pair_coeff
+/// (rolling.hpp: k_r force/length, γ_r force·time/length, μ_r dimensionless).
+struct rolling_coefficients {
+  rolling_model model = rolling_model::none;
+  double stiffness = 0.0, damping = 0.0, friction = 0.0;
+};
+
+/// Twisting parameters of one type pair, as `twisting sds k_tw gamma_tw mu_tw` (twisting.hpp:
+/// torque/rad, torque·time, length) or `twisting marshall` (from the tangential ones).
+struct twisting_coefficients {
+  twisting_model model = twisting_model::none;
+  double stiffness = 0.0, damping = 0.0, friction = 0.0;
+};
+
+/// The rolling and twisting models every type pair of a pair style names (one set per style:
+/// they fix the width of the contact histories).
+struct part_models {
+  rolling_model rolling = rolling_model::none;
+  twisting_model twisting = twisting_model::none;
+  bool operator==(const part_models& o) const noexcept {
+    return rolling == o.rolling && twisting == o.twisting;
+  }
+  bool operator!=(const part_models& o) const noexcept { return !(*this == o); }
+  bool plain() const noexcept { return *this == part_models{}; }
+};
+
+/// A type as a value, for the generic lambdas of pair_cohesive::with_parts.
+template <class T>
+struct type_tag {
+  using type = T;
+};
+
 /// Geometric mean, LAMMPS's default mixing of granular coefficients (pair_granular mix_geom).
 inline double geometric_mean(double a, double b) { return std::sqrt(a * b); }
 
@@ -63,21 +99,46 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   using history_type = typename contact_of<Law>::history_type;
   static constexpr int history_width = contact_of<Law>::history_width;
 
+  /// The widest history a contact of this law can have (rolling and twisting both named).
+  static constexpr int widest_history =
+      contact_of<Law, cohesive::rolling_sds<double, 3>, cohesive::twisting_sds<double>>::history_width;
+
   struct coefficients {
     std::array<double, Law::normal_count> normal{};
     tangential_coefficients tangential{};
+    rolling_coefficients rolling{};
+    twisting_coefficients twisting{};
+    part_models parts() const noexcept { return {rolling.model, twisting.model}; }
   };
 
   /// What a type pair's coefficients make, validated once at init_one: the material of the
-  /// normal law (each contact's law follows from it and the contact's R_eff) and the tangential
-  /// part.
+  /// normal law (each contact's law follows from it and the contact's R_eff), the tangential
+  /// part and the rolling and twisting parts pair_coeff names.
   struct pair_model {
     typename Law::material normal;
     tangential_type tangential;
-    /// The normal law of a contact of effective radius R_eff (noexcept, unchecked).
-    contact_type at(double radius_i, double radius_j, double effective_radius) const noexcept {
-      return contact_type(law_between<Law>(normal, radius_i, radius_j, effective_radius),
-                          tangential);
+    std::optional<cohesive::rolling_sds<double, 3>> rolling;
+    std::optional<cohesive::twisting_sds<double>> twisting_sds;
+    std::optional<cohesive::twisting_marshall<double>> twisting_marshall;
+
+    /// The contact of two grains of radii R_i, R_j and effective radius R_eff, with the parts
+    /// Rolling and Twisting (noexcept, unchecked: each part was validated with the model).
+    template <class Rolling = cohesive::no_part, class Twisting = cohesive::no_part>
+    typename contact_of<Law, Rolling, Twisting>::contact_type at(
+        double radius_i, double radius_j, double effective_radius) const noexcept {
+      return typename contact_of<Law, Rolling, Twisting>::contact_type(
+          law_between<Law>(normal, radius_i, radius_j, effective_radius), tangential,
+          part<Rolling>(), part<Twisting>());
+    }
+
+   private:
+    template <class Part>
+    Part part() const noexcept {
+      if constexpr (std::is_same<Part, cohesive::rolling_sds<double, 3>>::value) return *rolling;
+      else if constexpr (std::is_same<Part, cohesive::twisting_sds<double>>::value) return *twisting_sds;
+      else if constexpr (std::is_same<Part, cohesive::twisting_marshall<double>>::value)
+        return *twisting_marshall;
+      else return Part{};
     }
   };
 
@@ -135,6 +196,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       fail(std::string("pair ") + Law::name + " needs ghost velocities: comm_modify vel yes");
     neighbor->request(this, instance_me);
     measure_radii();
+    parts_ = common_parts();
     attach_history();
     prepare_batch();
     // Frozen grains are infinitely heavy, a rigid body's grains have its mass (grain_masses.hpp).
@@ -184,22 +246,10 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       compute_batch(dt);
       return;
     }
-    const double* x = atom->x[0];
-    const double* radius = atom->radius;
-    const int* type = atom->type;
-    double contacts = 0.0;
-    // The pairs of the list, slot by slot (the history fix's flat copy of the list).
-    const int* first = history_->first();
-    const int* second = history_->second();
-    for (std::size_t slot = 0; slot < history_->slots(); ++slot) {
-      const int i = first[slot], j = second[slot];
-      if (out_of_reach(x, radius, range_[index(type[i], type[j])], i, j)) {
-        history_->store(slot, fresh_.data());
-        continue;
-      }
-      contacts += evaluate_pair(i, j, slot, dt, advance_history);
-    }
-    pvector[0] = contacts;
+    with_parts([&](auto rolling, auto twisting) {
+      pvector[0] = scalar_loop<typename decltype(rolling)::type, typename decltype(twisting)::type>(
+          dt, advance_history);
+    });
   }
 
   /// The coefficients of every type pair set by pair_coeff, as given (mixed pairs are mixed
@@ -260,31 +310,77 @@ class pair_cohesive : public LAMMPS_NS::Pair {
 
   double number(const char* text) { return LAMMPS_NS::utils::numeric(FLERR, text, false, lmp); }
 
+  /// <normal parameters> tangential kt gamma_t mu, then, in any order and each at most once,
+  /// rolling sds kr gamma_r mu_r | twisting sds ktw gamma_tw mu_tw | twisting marshall |
+  /// damping <the law's model> | limit thornton|repulsive|net (pair_style granular's keywords).
   coefficients parse_coefficients(int narg, char** arg) {
-    const std::string usage = std::string("pair_coeff I J ") + Law::usage +
-                              " tangential kt gamma_t mu [limit thornton|repulsive|net]";
-    if (narg < Law::normal_count + 4) fail("Incorrect args for pair " + std::string(Law::name) + ": " + usage);
+    const std::string style = std::string("pair ") + Law::name;
+    const std::string usage =
+        std::string("pair_coeff I J ") + Law::usage +
+        " tangential kt gamma_t mu [rolling sds kr gamma_r mu_r] [twisting sds ktw gamma_tw "
+        "mu_tw | twisting marshall] [damping " + damping_model<Law> +
+        "] [limit thornton|repulsive|net]";
+    if (narg < Law::normal_count + 4) fail("Incorrect args for " + style + ": " + usage);
     coefficients c;
     for (int k = 0; k < Law::normal_count; ++k) c.normal[static_cast<std::size_t>(k)] = number(arg[k]);
     int k = Law::normal_count;
-    if (std::strcmp(arg[k], "tangential") != 0) fail("pair " + std::string(Law::name) + ": expected 'tangential': " + usage);
+    if (std::strcmp(arg[k], "tangential") != 0) fail(style + ": expected 'tangential': " + usage);
     c.tangential.stiffness = number(arg[k + 1]);
     c.tangential.damping = number(arg[k + 2]);
     c.tangential.friction = number(arg[k + 3]);
     k += 4;
-    if (k < narg) {
-      if (std::strcmp(arg[k], "limit") != 0 || k + 2 != narg) fail("pair " + std::string(Law::name) + ": " + usage);
-      const std::string rule = arg[k + 1];
-      if (rule == "thornton") c.tangential.limit = cohesive::coulomb_limit::thornton;
-      else if (rule == "repulsive") c.tangential.limit = cohesive::coulomb_limit::repulsive;
-      else if (rule == "net") c.tangential.limit = cohesive::coulomb_limit::net;
-      else fail("pair " + std::string(Law::name) + ": unknown limit '" + rule + "'");
+    std::vector<std::string> seen;
+    const auto values = [&](int n) {  // n numbers after the keyword at k (and its model)
+      if (k + n >= narg) fail(style + ": '" + arg[k] + "' needs more values: " + usage);
+    };
+    while (k < narg) {
+      const std::string key = arg[k];
+      if (std::find(seen.begin(), seen.end(), key) != seen.end())
+        fail(style + ": '" + key + "' is given twice");
+      seen.push_back(key);
+      if (key == "limit") {
+        values(1);
+        const std::string rule = arg[k + 1];
+        if (rule == "thornton") c.tangential.limit = cohesive::coulomb_limit::thornton;
+        else if (rule == "repulsive") c.tangential.limit = cohesive::coulomb_limit::repulsive;
+        else if (rule == "net") c.tangential.limit = cohesive::coulomb_limit::net;
+        else fail(style + ": unknown limit '" + rule + "'");
+        k += 2;
+      } else if (key == "damping") {
+        values(1);
+        if (std::strcmp(arg[k + 1], damping_model<Law>) != 0)
+          fail(style + ": damping '" + arg[k + 1] + "' is not offered: this law's dashpot is " +
+               damping_model<Law> + ", one of its own parameters (docs/lammps.md)");
+        k += 2;
+      } else if (key == "rolling") {
+        values(1);
+        if (std::strcmp(arg[k + 1], "sds") != 0)
+          fail(style + ": unknown rolling model '" + arg[k + 1] + "' (sds)");
+        values(4);
+        c.rolling = {rolling_model::sds, number(arg[k + 2]), number(arg[k + 3]), number(arg[k + 4])};
+        k += 5;
+      } else if (key == "twisting") {
+        values(1);
+        const std::string model = arg[k + 1];
+        if (model == "marshall") {
+          c.twisting = {twisting_model::marshall, 0.0, 0.0, 0.0};
+          k += 2;
+        } else if (model == "sds") {
+          values(4);
+          c.twisting = {twisting_model::sds, number(arg[k + 2]), number(arg[k + 3]), number(arg[k + 4])};
+          k += 5;
+        } else {
+          fail(style + ": unknown twisting model '" + model + "' (sds, marshall)");
+        }
+      } else {
+        fail(style + ": unknown keyword '" + key + "': " + usage);
+      }
     }
     try {  // validate now, so that a bad pair_coeff line is reported where it is
       c.normal = Law::normalise(c.normal);
       (void)make_model(c);
     } catch (const cohesive::invalid_parameter& e) {
-      fail("pair " + std::string(Law::name) + ": " + e.what());
+      fail(style + ": " + e.what());
     }
     return c;
   }
@@ -292,12 +388,20 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   coefficients mix(const coefficients& a, const coefficients& b) {
     if (a.tangential.limit != b.tangential.limit)
       fail("pair " + std::string(Law::name) + ": types with different Coulomb limits cannot be mixed");
+    if (a.parts() != b.parts())
+      fail("pair " + std::string(Law::name) + ": types with different rolling or twisting models cannot be mixed");
     coefficients c;
     c.normal = Law::mix(a.normal, b.normal);
     c.tangential.stiffness = geometric_mean(a.tangential.stiffness, b.tangential.stiffness);
     c.tangential.damping = geometric_mean(a.tangential.damping, b.tangential.damping);
     c.tangential.friction = geometric_mean(a.tangential.friction, b.tangential.friction);
     c.tangential.limit = a.tangential.limit;
+    c.rolling = {a.rolling.model, geometric_mean(a.rolling.stiffness, b.rolling.stiffness),
+                 geometric_mean(a.rolling.damping, b.rolling.damping),
+                 geometric_mean(a.rolling.friction, b.rolling.friction)};
+    c.twisting = {a.twisting.model, geometric_mean(a.twisting.stiffness, b.twisting.stiffness),
+                  geometric_mean(a.twisting.damping, b.twisting.damping),
+                  geometric_mean(a.twisting.friction, b.twisting.friction)};
     return c;
   }
 
@@ -306,14 +410,65 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   }
 
   /// Validates (throws cohesive::invalid_parameter naming the field).
+  /// The rolling and twisting parts share the tangential part's Coulomb limit rule.
   static pair_model make_model(const coefficients& c) {
-    return pair_model{Law::make_material(c.normal), make_tangential(c.tangential)};
+    pair_model m{Law::make_material(c.normal), make_tangential(c.tangential), {}, {}, {}};
+    const cohesive::coulomb_limit limit = c.tangential.limit;
+    if (c.rolling.model == rolling_model::sds)
+      m.rolling.emplace(c.rolling.stiffness, c.rolling.damping, c.rolling.friction, limit);
+    if (c.twisting.model == twisting_model::sds)
+      m.twisting_sds.emplace(c.twisting.stiffness, c.twisting.damping, c.twisting.friction, limit);
+    if (c.twisting.model == twisting_model::marshall) m.twisting_marshall.emplace(m.tangential);
+    return m;
   }
 
-  /// −(work to separate from δ to 0) + ½ k_t |ξ|².
-  static double elastic_energy(const contact_type& law, double overlap, const history_type& h) {
-    return -law.normal().separation_work(overlap, h.normal()) +
-           law.tangential().stored_energy(h.tangential());
+  /// The rolling and twisting models of the type pairs given by pair_coeff, which must all be
+  /// the same: they fix the contacts' history width (pair_style granular sizes its history by
+  /// the widest pair; here one composition runs the whole list).
+  part_models common_parts() {
+    std::optional<part_models> common;
+    for (int i = 1; i <= atom->ntypes; ++i)
+      for (int j = i; j <= atom->ntypes; ++j) {
+        if (!setflag[i][j]) continue;
+        const part_models p = coefficients_[index(i, j)].parts();
+        if (!common) common = p;
+        else if (*common != p)
+          fail("pair " + std::string(Law::name) + ": every pair_coeff must name the same rolling " +
+               "and twisting models (types " + std::to_string(i) + " " + std::to_string(j) +
+               " differ from the first pair given)");
+      }
+    return common.value_or(part_models{});
+  }
+
+  /// f(type_tag<Rolling>, type_tag<Twisting>) for the parts the style's pair_coeff named.
+  template <class F>
+  decltype(auto) with_parts(F&& f) const {
+    const auto twisting = [&](auto rolling) -> decltype(auto) {
+      switch (parts_.twisting) {
+        case twisting_model::sds: return f(rolling, type_tag<cohesive::twisting_sds<double>>{});
+        case twisting_model::marshall:
+          return f(rolling, type_tag<cohesive::twisting_marshall<double>>{});
+        case twisting_model::none: break;
+      }
+      return f(rolling, type_tag<cohesive::no_part>{});
+    };
+    if (parts_.rolling == rolling_model::sds)
+      return twisting(type_tag<cohesive::rolling_sds<double, 3>>{});
+    return twisting(type_tag<cohesive::no_part>{});
+  }
+
+  /// −(work to separate from δ to 0) + ½ k_t |ξ|² + the rolling and twisting springs' energy
+  /// (½ k_r |ψ|², ½ k_tw φ²; twisting marshall reports none, twisting.hpp).
+  template <class Contact>
+  static double elastic_energy(const Contact& law, double overlap,
+                               const typename Contact::history_type& h) {
+    double energy = -law.normal().separation_work(overlap, h.normal()) +
+                    law.tangential().stored_energy(h.tangential());
+    if constexpr (!std::is_same<typename Contact::rolling_type, cohesive::no_part>::value)
+      energy += law.rolling().stored_energy(h.rolling());
+    if constexpr (!std::is_same<typename Contact::twisting_type, cohesive::no_part>::value)
+      energy += law.twisting().stored_energy(h.twisting());
+    return energy;
   }
 
   /// The largest radius of each type, over all ranks (for the cutoff): of the atoms present, and
@@ -343,7 +498,9 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     MPI_Allreduce(largest.data(), radius_max_.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
   }
 
-  /// Creates the fix that carries the contact histories, if there is none.
+  /// Creates the fix that carries the contact histories, if there is none (with the width of
+  /// the contact without rolling and twisting: init_style sets the width pair_coeff's parts
+  /// need).
   void create_history() {
     if (modify->find_fix(history_fix_id) < 0)
       modify->add_fix(std::string(history_fix_id) + " all " + contact_history_fix::style_name +
@@ -351,20 +508,26 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   }
 
   /// Attaches the fix that carries the contact histories (created by settings, or by a restart
-  /// file's pair style, which calls no settings).
+  /// file's pair style, which calls no settings), with the width of the parts named.
   void attach_history() {
     create_history();
     const int ifix = modify->find_fix(history_fix_id);
     history_ = dynamic_cast<contact_history_fix*>(modify->fix[ifix]);
-    if (history_ == nullptr || history_->width() != history_width)
+    if (history_ == nullptr)
       fail(std::string("fix ") + history_fix_id + " is not this pair style's history");
-    history_->attach(this, reversal_signs());
+    history_->attach(this, with_parts([](auto rolling, auto twisting) {
+      return reversal_signs<typename decltype(rolling)::type, typename decltype(twisting)::type>();
+    }));
   }
 
-  /// −1 for the doubles of the tangential spring (ξ of (j, i) is −ξ of (i, j)), +1 otherwise.
+  /// −1 for the doubles of the tangential spring (ξ of (j, i) is −ξ of (i, j)), +1 otherwise:
+  /// the rolling displacement ψ (R_eff (ω_i − ω_j) × n, rolling.hpp) and the twist angle φ
+  /// ((ω_i − ω_j)·n) are the same for (j, i), both factors changing sign.
+  template <class Rolling, class Twisting>
   static std::vector<double> reversal_signs() {
-    history_type h{};
-    std::vector<double> signs(static_cast<std::size_t>(history_width), 1.0);
+    using parts = contact_of<Law, Rolling, Twisting>;
+    typename parts::history_type h{};
+    std::vector<double> signs(static_cast<std::size_t>(parts::history_width), 1.0);
     const auto* base = reinterpret_cast<const unsigned char*>(&h);
     const auto* spring = reinterpret_cast<const unsigned char*>(&h.tangential().spring[0]);
     const auto first = static_cast<std::size_t>(spring - base) / sizeof(double);
@@ -383,13 +546,37 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     return dx * dx + dy * dy + dz * dz >= reach * reach;
   }
 
+  /// The scalar loop: every pair of the list, slot by slot (the history fix's flat copy of the
+  /// list), with the parts Rolling and Twisting; returns the number of pairs on which the law
+  /// acts.
+  template <class Rolling, class Twisting>
+  double scalar_loop(double dt, bool advance) {
+    const double* x = atom->x[0];
+    const double* radius = atom->radius;
+    const int* type = atom->type;
+    double contacts = 0.0;
+    const int* first = history_->first();
+    const int* second = history_->second();
+    for (std::size_t slot = 0; slot < history_->slots(); ++slot) {
+      const int i = first[slot], j = second[slot];
+      if (out_of_reach(x, radius, range_[index(type[i], type[j])], i, j)) {
+        history_->store(slot, fresh_.data());
+        continue;
+      }
+      contacts += evaluate_pair<Rolling, Twisting>(i, j, slot, dt, advance);
+    }
+    return contacts;
+  }
+
   /// One contact through the scalar make_geometry and contact::evaluate, its forces and
   /// torques added (to a ghost j with newton on, whose owner gets them by LAMMPS's reverse
   /// communication), tallied when LAMMPS asks; 1 if the law acts (½ for a ghost j with newton
   /// off, which both ranks count), 0 otherwise. At set-up (dt = 0, advance = false) the force
   /// comes from the stored history, neither advanced nor stored, as LAMMPS granular does
   /// (historyupdate).
+  template <class Rolling = cohesive::no_part, class Twisting = cohesive::no_part>
   double evaluate_pair(int i, int j, std::size_t slot, double dt, bool advance) {
+    using parts = contact_of<Law, Rolling, Twisting>;
     double** x = atom->x;
     double** f = atom->f;
     double** torque = atom->torque;
@@ -399,16 +586,17 @@ class pair_cohesive : public LAMMPS_NS::Pair {
         x[i], x[j], atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], atom->radius[i],
         atom->radius[j], mass_of(i), mass_of(j));
     // This pair's law, from its own R_eff (a size distribution within one type).
-    const contact_type law = models_[index(atom->type[i], atom->type[j])]->at(
-        atom->radius[i], atom->radius[j], g.effective_radius);
-    std::array<double, history_width> values;
+    const typename parts::contact_type law =
+        models_[index(atom->type[i], atom->type[j])]->template at<Rolling, Twisting>(
+            atom->radius[i], atom->radius[j], g.effective_radius);
+    std::array<double, parts::history_width> values;
     history_->load(slot, values.data());
-    history_type h;
-    std::memcpy(static_cast<void*>(&h), values.data(), sizeof(history_type));  // trivially copyable
+    typename parts::history_type h;
+    std::memcpy(static_cast<void*>(&h), values.data(), sizeof(h));  // trivially copyable
     const bool acting = cohesive::engaged(law.normal(), g.overlap, h.normal());
     const cohesive::contact_result<double, 3> r = law.evaluate(g, dt, h);
     if (advance) {
-      std::memcpy(values.data(), &h, sizeof(history_type));
+      std::memcpy(values.data(), &h, sizeof(h));
       history_->store(slot, values.data());
     }
     for (int k = 0; k < 3; ++k) {
@@ -639,6 +827,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     const double ri = batch_radius_[static_cast<std::size_t>(i)];
     const double rj = batch_radius_[static_cast<std::size_t>(j)];
     if (!radius_free && !(ri > 0.0 && rj > 0.0)) return;
+    if (!parts_.plain()) return;  // the kernels run the contact without rolling and twisting
     const coefficients& c = coefficients_[index(i, j)];
     cohesive_lammps_kernels::law_spec spec{};
     spec.law = law_index;
@@ -707,7 +896,8 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   std::vector<double> batch_radius_;
   std::vector<double> masses_;  // per atom: its mass in m_eff, where some are not their own
   bool masses_stale_ = true;    // (set at init_style)
-  std::array<double, history_width> fresh_{};  // a fresh contact's history: zeros
+  std::array<double, widest_history> fresh_{};  // a fresh contact's history: zeros
+  part_models parts_{};  // the rolling and twisting models of every type pair (init_style)
 
   std::vector<coefficients> coefficients_;
   std::vector<std::optional<pair_model>> models_;
