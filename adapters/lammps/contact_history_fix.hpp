@@ -60,6 +60,17 @@ class contact_history_fix : public LAMMPS_NS::Fix {
   void store(std::size_t s, const double* h) noexcept {
     for (std::size_t k = 0; k < static_cast<std::size_t>(width_); ++k) values_[k * slots_ + s] = h[k];
   }
+  /// The same for a width W known when compiled (W = width()): the pair styles' inner loops.
+  template <int W>
+  void load(std::size_t s, double* h) const noexcept {
+    const double* value = values_.data() + s;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(W); ++k) h[k] = value[k * slots_];
+  }
+  template <int W>
+  void store(std::size_t s, const double* h) noexcept {
+    double* value = values_.data() + s;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(W); ++k) value[k * slots_] = h[k];
+  }
   /// The slots (pairs of the list), and atoms i and j of each.
   std::size_t slots() const noexcept { return slots_; }
   const int* first() const noexcept { return first_.data(); }

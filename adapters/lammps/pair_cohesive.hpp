@@ -45,6 +45,14 @@
 #include "laws.hpp"
 #include "pair_kernels.hpp"
 
+/// Inlines everything a function calls into it (GCC, Clang): the scalar loop, so that the
+/// contact's evaluation is one straight body per pair, as the library's kernels expect.
+#if defined(__GNUC__) || defined(__clang__)
+#  define COHESIVE_LAMMPS_FLATTEN __attribute__((flatten))
+#else
+#  define COHESIVE_LAMMPS_FLATTEN
+#endif
+
 namespace cohesive_lammps {
 
 /// Tangential parameters of one type pair, as `tangential kt gamma_t mu` in pair_coeff.
@@ -550,7 +558,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
   /// list), with the parts Rolling and Twisting; returns the number of pairs on which the law
   /// acts.
   template <class Rolling, class Twisting>
-  double scalar_loop(double dt, bool advance) {
+  COHESIVE_LAMMPS_FLATTEN double scalar_loop(double dt, bool advance) {
     const double* x = atom->x[0];
     const double* radius = atom->radius;
     const int* type = atom->type;
@@ -560,7 +568,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
     for (std::size_t slot = 0; slot < history_->slots(); ++slot) {
       const int i = first[slot], j = second[slot];
       if (out_of_reach(x, radius, range_[index(type[i], type[j])], i, j)) {
-        history_->store(slot, fresh_.data());
+        history_->store<contact_of<Law, Rolling, Twisting>::history_width>(slot, fresh_.data());
         continue;
       }
       contacts += evaluate_pair<Rolling, Twisting>(i, j, slot, dt, advance);
@@ -590,14 +598,14 @@ class pair_cohesive : public LAMMPS_NS::Pair {
         models_[index(atom->type[i], atom->type[j])]->template at<Rolling, Twisting>(
             atom->radius[i], atom->radius[j], g.effective_radius);
     std::array<double, parts::history_width> values;
-    history_->load(slot, values.data());
+    history_->load<parts::history_width>(slot, values.data());
     typename parts::history_type h;
     std::memcpy(static_cast<void*>(&h), values.data(), sizeof(h));  // trivially copyable
     const bool acting = cohesive::engaged(law.normal(), g.overlap, h.normal());
     const cohesive::contact_result<double, 3> r = law.evaluate(g, dt, h);
     if (advance) {
       std::memcpy(values.data(), &h, sizeof(h));
-      history_->store(slot, values.data());
+      history_->store<parts::history_width>(slot, values.data());
     }
     for (int k = 0; k < 3; ++k) {
       f[i][k] += r.force[k];
@@ -699,7 +707,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       const int i = first[slot], j = second[slot];
       const std::size_t pair_types = index(type[i], type[j]);
       if (out_of_reach(x, radius, range_[pair_types], i, j)) {
-        history_->store(slot, fresh_.data());
+        history_->store<history_width>(slot, fresh_.data());
         continue;
       }
       if (prepared_at(type[i], type[j]) != nullptr && takes(i) && takes(j))
@@ -717,7 +725,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
         std::array<double, history_width> values;
         for (std::size_t p = 0; p < n; ++p) {
           for (std::size_t k = 0; k < history_width; ++k) values[k] = b.fields[k][p];
-          history_->store(b.slot[p], values.data());
+          history_->store<history_width>(b.slot[p], values.data());
         }
       }
   }
@@ -760,7 +768,7 @@ class pair_cohesive : public LAMMPS_NS::Pair {
       second.push_back(j);
       slot.push_back(s);
       std::array<double, history_width> values;
-      history.load(s, values.data());
+      history.load<history_width>(s, values.data());
       for (std::size_t k = 0; k < history_width; ++k) fields[k].push_back(values[k]);
     }
   };
