@@ -64,6 +64,27 @@ else()
   message(STATUS "cohesive: GSL not found; cohesive::collision is not available")
 endif()
 
+# ---- the Python bindings (python/, docs/python.md) --------------------------------------
+# On by default at top level where pybind11, Python, GSL and Eigen are found, and not in a
+# sanitizer build (an instrumented extension cannot be loaded by an uninstrumented interpreter
+# without preloading the sanitizer runtime).
+set(COHESIVE_PYTHON_DEFAULT OFF)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND
+   TARGET cohesive_collision AND COHESIVE_WITH_EIGEN)
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)  # Debian: pybind11-dev
+  endif()
+  if(pybind11_FOUND)
+    set(COHESIVE_PYTHON_DEFAULT ON)
+  else()
+    message(STATUS "cohesive: pybind11 or Python 3 not found (Debian: pybind11-dev, python3-dev); "
+                   "the Python bindings are skipped")
+  endif()
+endif()
+option(COHESIVE_BUILD_PYTHON "Build the Python module and cohesive-calc (needs pybind11)"
+       ${COHESIVE_PYTHON_DEFAULT})
+
 # ---- warnings for the project's own targets (never exported, never set globally) ---------
 if(COHESIVE_BUILD_TESTS OR COHESIVE_BUILD_EXAMPLES OR COHESIVE_BUILD_BENCHMARKS OR
    COHESIVE_BUILD_FUZZERS)
@@ -130,6 +151,14 @@ endif()
 # The library's kernels on the LAMMPS yardstick's contacts (needs no LAMMPS to build).
 if(COHESIVE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/lammps/CMakeLists.txt)
   add_subdirectory(benchmarks/lammps)
+endif()
+
+if(COHESIVE_BUILD_PYTHON)
+  if(NOT TARGET pybind11::module)
+    find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
+    find_package(pybind11 CONFIG REQUIRED)
+  endif()
+  add_subdirectory(python)
 endif()
 
 if(COHESIVE_BUILD_LAMMPS)

@@ -27,3 +27,16 @@ ensure_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y --no-install-recommends "${missing[@]}"
 }
+
+# python_with_numpy: print the path of the first python3 (on PATH, then Debian's /usr/bin) that
+# imports numpy and pytest, or nothing; the Python module is built for that interpreter, so that
+# one without them earlier on PATH (a virtual environment, pyenv) does not leave it out.
+python_with_numpy() {
+  local py
+  for py in python3 /usr/bin/python3; do
+    if command -v "$py" >/dev/null 2>&1 && "$py" -c 'import numpy, pytest' >/dev/null 2>&1; then
+      command -v "$py"
+      return 0
+    fi
+  done
+}

@@ -59,6 +59,10 @@ if [ "$install" = 1 ]; then
   packages=(cmake make g++ libeigen3-dev libgsl-dev catch2 libbenchmark-dev)
   # The LAMMPS pair styles (adapters/lammps, docs/lammps.md) and their MPI checks.
   [ "$sanitize" = 1 ] || packages+=(lammps liblammps-dev libfmt-dev openmpi-bin libopenmpi-dev)
+  # The Python module, cohesive-calc and their pytest checks (python/, docs/python.md); not in a
+  # sanitizer build, where CMake leaves them off.
+  [ "$sanitize" = 1 ] || packages+=(pybind11-dev python3-dev python3-numpy python3-pytest
+                                    python3-matplotlib)
   case "$(basename "$compiler")" in
     clang++*) packages+=(clang)
               [ "$sanitize" = 1 ] && packages+=(libclang-rt-14-dev) ;;
@@ -86,6 +90,13 @@ if [ "$build_type" = Release ]; then
   type_flags=(-DCMAKE_CXX_FLAGS_RELEASE="$release_flags")
 fi
 
+# The interpreter of the Python module (lib.sh, python_with_numpy).
+python_args=()
+if [ "$sanitize" = 0 ]; then
+  python="$(python_with_numpy)"
+  [ -z "$python" ] || python_args=(-DPython3_EXECUTABLE="$python")
+fi
+
 echo "== cohesive tests: $compiler, C++$std, flags '${flags}', $build_type${release_flags:+ ($release_flags)}, in $build_dir"
 start=$(date +%s)
 cmake -S "$root" -B "$build_dir" \
@@ -95,7 +106,7 @@ cmake -S "$root" -B "$build_dir" \
   -DCMAKE_CXX_FLAGS="$flags" "${type_flags[@]}" \
   -DCOHESIVE_WARNINGS_AS_ERRORS=ON \
   -DCOHESIVE_BUILD_TESTS=ON -DCOHESIVE_BUILD_EXAMPLES=ON -DCOHESIVE_BUILD_BENCHMARKS=ON \
-  "${extra[@]}"
+  "${python_args[@]}" "${extra[@]}"
 # Keep going past a target that fails to build, and run what was built, so that one run
 # reports every failure; the script still fails if anything failed.
 keep_going=()
