@@ -12,7 +12,7 @@ set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/cohesive)
 # NO_EXTRAS: no link-time optimisation or stripping, which cost build time and change nothing
 # of the kernels' code.
 pybind11_add_module(cohesive_python MODULE NO_EXTRAS
-  src/module.cpp src/laws.cpp src/analysis.cpp src/common.cpp)
+  src/module.cpp src/laws.cpp src/adhesive.cpp src/analysis.cpp src/common.cpp)
 target_link_libraries(cohesive_python PRIVATE cohesive::collision)
 if(TARGET cohesive_warnings)
   target_link_libraries(cohesive_python PRIVATE cohesive_warnings)

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "compositions.hpp"
 
 namespace cohesive_python {
 
@@ -50,6 +51,12 @@ Law with_damping(const Law& law, double damping) {
   auto p = law.parameters();
   p.damping = damping;
   return Law(p);
+}
+/// A composition's damping is its repulsive law's.
+template <class Repulsive, class Adhesion>
+cohesive::with_adhesion<Repulsive, Adhesion> with_damping(
+    const cohesive::with_adhesion<Repulsive, Adhesion>& law, double damping) {
+  return composition_with_damping(law, damping);
 }
 
 cohesive::collision_options collision_options_of(double tolerance) {
@@ -259,6 +266,11 @@ void bind_analysis(py::module_& m) {
   def_collision<hysteretic>(m);
   def_collision<jkr_law>(m);
   def_collision<luding>(m);
+  def_collision<hooke_reversible_adhesion>(m);
+  def_collision<hooke_irreversible_adhesion>(m);
+  def_collision<hertz_sjkr>(m);
+  def_collision<hooke_liquid_bridge>(m);
+  def_collision<hertz_liquid_bridge>(m);
   def_time_step_rule<jkr_hooke>(m);
   def_time_step_rule<dmt_hertz>(m);
   def_time_step_rule<hysteretic>(m);

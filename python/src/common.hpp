@@ -41,6 +41,7 @@ bool is_number(py::handle obj);
 py::array_t<double> new_array(std::size_t n);
 
 void bind_laws(py::module_& m);
+void bind_adhesive(py::module_& m);
 void bind_analysis(py::module_& m);
 
 }  // namespace cohesive_python

@@ -46,5 +46,6 @@ PYBIND11_MODULE(_cohesive, m) {
   });
   m.attr("__version__") = COHESIVE_VERSION_STRING;
   cohesive_python::bind_laws(m);
+  cohesive_python::bind_adhesive(m);
   cohesive_python::bind_analysis(m);
 }

@@ -4,15 +4,22 @@
 //
 //   laws       each law's parameters (the `init` list), its analysis members, and force /
 //              elastic_force over fixed inputs (scalar kernels, one contact at a time)
+//   compositions  the same for the adhesive compositions (with_adhesion of a Hookean or
+//              Hertzian spring and an adhesion part), with elastic_force and engaged of a held
+//              contact (history flag 1) as well
 //   paths      the laws with a history over a loading/unloading path of 8 steps for 37
-//              contacts: forces and histories after every step
+//              contacts: forces and histories after every step (the compositions' path also
+//              separates pairs beyond their range, so that the flags reset)
 //   collision  collide, critical_velocity, restitution_map, damping_for_restitution
 //   functions  the free functions (material, restitution, scaling, rheology, F and G of SI 9)
 //   stress     the coarse-grained stress of a small snapshot
 //   calc       the three set-ups of docs/python.md, as the calculator derives them
+#include <cohesive/adhesion_parts.hpp>
+#include <cohesive/adhesive.hpp>
 #include <cohesive/coarse_graining.hpp>
 #include <cohesive/collision.hpp>
 #include <cohesive/jkr.hpp>
+#include <cohesive/liquid_bridge.hpp>
 #include <cohesive/luding.hpp>
 #include <cohesive/material.hpp>
 #include <cohesive/restitution.hpp>
@@ -33,6 +40,11 @@ using dh_t = dmt_hertz<double>;
 using hy_t = dmt_hooke_hysteretic<double>;
 using jk_t = jkr<double>;
 using lu_t = luding<double>;
+using rev_t = with_adhesion<jh_t, reversible_adhesion<double>>;
+using irr_t = with_adhesion<jh_t, irreversible_adhesion<double>>;
+using sjkr_t = with_adhesion<dh_t, sjkr_cohesion<double>>;
+using hlb_t = with_adhesion<jh_t, liquid_bridge<double>>;
+using rlb_t = with_adhesion<dh_t, liquid_bridge<double>>;
 
 const double pi = 3.141592653589793238462643383279502884;
 
@@ -114,6 +126,58 @@ void kernels(json& j, const Law& law, const inputs& in) {
   j.list("elastic_force", el);
 }
 
+// A composition's kernels, and elastic_force / engaged of a held contact: the history a
+// contact at δ = 1e-3 leaves (touched, formed: 1; empty for a stateless composition).
+template <class Law>
+void composition_kernels(json& j, const Law& law, const inputs& in) {
+  kernels(j, law, in);
+  typename Law::history_type held{};
+  law.force(1e-3, 0.0, 0.5, held);
+  std::vector<double> el, on, on_held, touch;
+  for (std::size_t i = 0; i < n_contacts; ++i) {
+    el.push_back(law.elastic_force(in.overlap[i], held));
+    on.push_back(law.engaged(in.overlap[i], typename Law::history_type{}) ? 1.0 : 0.0);
+    on_held.push_back(law.engaged(in.overlap[i], held) ? 1.0 : 0.0);
+    touch.push_back(law.touching(in.overlap[i], held) ? 1.0 : 0.0);
+  }
+  j.list("elastic_force_held", el);
+  j.list("engaged", on);
+  j.list("engaged_held", on_held);
+  j.list("touching_held", touch);
+}
+
+// The members every composition has.
+template <class Law>
+void composition_members(json& j, const Law& law) {
+  j.num("stiffness", law.stiffness());
+  j.num("damping", law.damping());
+  j.num("adhesion", law.adhesion());
+  j.num("pull_off_force", law.pull_off_force());
+  j.num("interaction_range", law.interaction_range());
+  j.num("equilibrium_overlap", collision_law::natural_length(law));
+  j.num("separation_work", collision_law::separation_work(law, 1e-3, {}));
+  j.num("natural_velocity", collision_law::natural_velocity(law, m_one));
+  j.num("with_damping_critical_velocity",
+        critical_velocity(Law(typename Law::repulsive_type(
+                                  typename Law::repulsive_type::params{law.stiffness(), 0.0,
+                                                                       2 * law.damping()}),
+                              law.adhesion_part()),
+                          m_one)
+            .value);
+}
+
+// A liquid bridge's members.
+template <class Law>
+void bridge_members(json& j, const Law& law) {
+  const liquid_bridge<double>& b = law.adhesion_part();
+  j.num("capillary_force", b.capillary_force(2e-4));
+  j.num("capillary_force_contact", b.capillary_force(0.0));
+  j.num("reference_force", b.reference_force());
+  j.num("rupture_distance", b.rupture_distance());
+  j.num("immersion_depth", b.immersion_depth(2e-4));
+  j.num("gap_work", b.gap_work(1e-4, 5e-4));
+}
+
 template <class Law>
 void collision_members(json& j, const Law& law) {
   const collision_outcome o = collide(law, m_one, v_one);
@@ -125,9 +189,10 @@ void collision_members(json& j, const Law& law) {
 }
 
 // The stateful laws along a path: 8 steps, each contact at amplitude a_i times the profile.
+constexpr double default_profile[8] = {0.2, 0.6, 1.0, 0.7, 0.3, 0.5, 1.2, -0.1};
 template <class Law>
-void path(json& j, const char* name, const Law& law) {
-  const double profile[8] = {0.2, 0.6, 1.0, 0.7, 0.3, 0.5, 1.2, -0.1};
+void path(json& j, const char* name, const Law& law,
+          const double (&profile)[8] = default_profile) {
   j.open(name);
   std::vector<typename Law::history_type> h(n_contacts);
   std::vector<double> overlaps, rates, masses, forces, histories;
@@ -374,10 +439,101 @@ int main() {
   j.close();
   j.close();  // laws
 
+  // The compositions; `init` lists the Python constructor's positional arguments.
+  const rev_t rev(rev_t::params{{2e5, 0, 3}, {100, 2e5}});
+  const irr_t irr(irr_t::params{{2e5, 0, 3}, {100, 2e5}});
+  const sjkr_t lens(sjkr_t::params{{1e7, 0, 2e3}, {1e5, 0.4, 0.6, sjkr_area::lens}});
+  const sjkr_t linear(sjkr_t::params{{1e7, 0, 2e3}, {1e5, 0.4, 0.6, sjkr_area::linear}});
+  const hlb_t hlb(hlb_t::params{
+      {2e5, 0, 3}, {1e-8, 20, 0.2, 0.5, capillary_model::willett, 1e-3, 0.25, 1e-5}});
+  const rlb_t rlb(dh_t(1e7, 0, 2e3), liquid_bridge<double>::from_radii(
+                                         0.4, 0.6, 1e-8, 20, 0.2, capillary_model::rabinovich));
+
+  j.open("compositions");
+  j.open("hooke_reversible_adhesion");
+  j.list("init", {2e5, 100, 2e5, 3});
+  composition_members(j, rev);
+  j.num("tail_stiffness", rev.adhesion_part().parameters().stiffness);
+  j.num("tail_work", rev.adhesion_part().tail_work());
+  composition_kernels(j, rev, in);
+  collision_members(j, rev);
+  j.close();
+
+  j.open("hooke_irreversible_adhesion");
+  j.list("init", {2e5, 100, 2e5, 3});
+  composition_members(j, irr);
+  j.num("tail_stiffness", irr.adhesion_part().parameters().stiffness);
+  j.num("separation_work_held_tail", irr.separation_work(-2e-4, [&] {
+    irr_t::history_type h{};
+    irr.force(1e-3, 0.0, 0.5, h);
+    return h;
+  }()));
+  composition_kernels(j, irr, in);
+  collision_members(j, irr);
+  j.close();
+
+  for (const sjkr_t* law : {&lens, &linear}) {
+    j.open(law == &lens ? "hertz_sjkr" : "hertz_sjkr2");
+    j.list("init", {1e7, 1e5, 0.4, 0.6, 2e3});
+    composition_members(j, *law);
+    j.num("effective_radius", law->adhesion_part().effective_radius());
+    j.num("contact_area", law->adhesion_part().area(1e-3));
+    j.num("area_slope", law->adhesion_part().area_slope());
+    j.num("overlap_limit", law->adhesion_part().overlap_limit());
+    {
+      const sjkr_cohesion<double> part({1e5, 0.4, 0.6, law->adhesion_part().parameters().area});
+      const sjkr_t fm(dh_t::from_material(3e10, part.effective_radius(),
+                                          surface_energy<>::per_surface(0.0), 2e4),
+                      part);
+      j.list("from_material", {fm.stiffness(), fm.damping(), fm.adhesion()});
+    }
+    composition_kernels(j, *law, in);
+    collision_members(j, *law);
+    j.close();
+  }
+
+  j.open("hooke_liquid_bridge");
+  j.list("init", {2e5, 1e-8, 20, 0.2, 0.5, 3});
+  composition_members(j, hlb);
+  bridge_members(j, hlb);
+  {
+    const hlb_t fr(jh_t(2e5, 0, 3), liquid_bridge<double>::from_radii(
+                                        0.4, 0.6, 1e-8, 20, 0.2, capillary_model::willett, 1e-3,
+                                        1e-5));
+    j.list("from_radii", {fr.adhesion(), fr.adhesion_part().parameters().radius,
+                          fr.adhesion_part().parameters().effective_radius,
+                          fr.separation_work(1e-3)});
+  }
+  composition_kernels(j, hlb, in);
+  collision_members(j, hlb);
+  j.close();
+
+  j.open("hertz_liquid_bridge");
+  j.list("init", {1e7, 0.4, 0.6, 1e-8, 20, 0.2, 2e3});
+  composition_members(j, rlb);
+  bridge_members(j, rlb);
+  {
+    const liquid_bridge<double> b =
+        liquid_bridge<double>::from_radii(0.4, 0.6, 1e-8, 20, 0.2, capillary_model::willett);
+    const rlb_t fm(dh_t::from_material(3e10, b.parameters().effective_radius,
+                                       surface_energy<>::per_surface(0.0), 2e4),
+                   b);
+    j.list("from_material", {fm.stiffness(), fm.damping(), fm.adhesion(), fm.separation_work(0.0)});
+  }
+  composition_kernels(j, rlb, in);
+  collision_members(j, rlb);
+  j.close();
+  j.close();  // compositions
+
+  // Into contact, out beyond each pair's range (the flags reset), back in, and out again.
+  const double separating[8] = {0.2, 0.6, 1.0, 0.3, -0.2, -0.6, 0.5, -1.5};
   j.open("paths");
   path(j, "dmt_hooke_hysteretic", hy);
   path(j, "jkr", jk);
   path(j, "luding", lu);
+  path(j, "hooke_irreversible_adhesion", irr, separating);
+  path(j, "hooke_liquid_bridge", hlb, separating);
+  path(j, "hertz_liquid_bridge", rlb, separating);
   j.close();
 
   j.open("collision");
@@ -396,6 +552,21 @@ int main() {
     j.num("damping_for_restitution", r.damping);
     j.num("damping_for_restitution_e", r.restitution);
     j.num("critical_energy_factor", critical_energy_factor(jh, m_one));
+    const restitution_search_result rc = damping_for_restitution(
+        [](double x) { return rev_t(rev_t::params{{2e5, 0, x}, {100, 2e5}}); }, m_one, 1.0, 0.7);
+    j.num("composition_damping_for_restitution", rc.damping);
+    j.num("composition_damping_for_restitution_e", rc.restitution);
+    {
+      std::vector<double> at = {0.1, 0.3, 0.6, 1.0}, e_at, stuck_at;
+      for (double v : at) {
+        const collision_outcome o = collide(irr, m_one, v);
+        e_at.push_back(o.stuck ? 0.0 : o.restitution);
+        stuck_at.push_back(o.stuck ? 1.0 : 0.0);
+      }
+      j.list("composition_map_speeds", at);
+      j.list("composition_map_restitution", e_at);
+      j.list("composition_map_stuck", stuck_at);
+    }
   }
   j.close();
 

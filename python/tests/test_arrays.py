@@ -59,6 +59,62 @@ def test_history_and_out_are_checked():
         LAW.force(d, r, m, np.zeros(N))
 
 
+BRIDGE = c.hooke_liquid_bridge(2e5, 1e-8, 20, 0.2, 0.5, 3)
+TAIL = c.hooke_reversible_adhesion(2e5, 100, 2e5, 3)
+
+
+@pytest.mark.parametrize("law", [BRIDGE, c.hooke_irreversible_adhesion(2e5, 100, 2e5, 3)])
+def test_composition_history_is_checked(law):
+    d, r, m = arrays()
+    name = type(law).__name__
+    with pytest.raises(TypeError, match=f"{name}.force: history is required"):
+        law.force(d, r, m)
+    with pytest.raises(ValueError, match="history has 9 elements but overlap has 10"):
+        law.force(d, r, m, np.zeros(N - 1))
+    with pytest.raises(TypeError, match="history must have dtype float64"):
+        law.force(d, r, m, np.zeros(N, dtype=np.int64))
+    ro = np.zeros(N)
+    ro.flags.writeable = False
+    with pytest.raises(ValueError, match="history must be writable"):
+        law.force(d, r, m, ro)
+    with pytest.raises(ValueError, match="history must be C-contiguous"):
+        law.force(d, r, m, np.zeros(2 * N)[::2])
+    with pytest.raises(ValueError, match="history has 9 elements"):
+        law.elastic_force(d, np.zeros(N - 1))
+    with pytest.raises(ValueError, match="out must be writable"):
+        out = np.zeros(N)
+        out.flags.writeable = False
+        law.force(d, r, m, np.zeros(N), out=out)
+    # a read-only history is fine where it is only read
+    assert law.elastic_force(d, ro).shape == (N,)
+
+
+def test_stateless_composition_rejects_a_history_and_bad_arrays():
+    d, r, m = arrays()
+    with pytest.raises(TypeError, match="hooke_reversible_adhesion.force: this law has no history"):
+        TAIL.force(d, r, m, np.zeros(N))
+    with pytest.raises(TypeError, match="this law has no history"):
+        TAIL.elastic_force(d, np.zeros(N))
+    with pytest.raises(TypeError, match="overlap_rate must have dtype float64"):
+        TAIL.force(d, r.astype(np.float32), m)
+    with pytest.raises(ValueError, match="effective_mass has 7 elements but overlap has 10"):
+        TAIL.force(d, r, m[:7])
+    with pytest.raises(TypeError, match="all numbers or all float64 arrays"):
+        TAIL.force(d, r, 0.5)
+
+
+def test_composition_sizes_around_the_lane_width():
+    """The lanes and the scalar tail give the scalar kernel's values, histories included."""
+    for n in range(0, 19):
+        d, r, m = arrays(n)
+        assert [TAIL.force(float(a), float(b), float(k)) for a, b, k in zip(d, r, m)] == \
+            list(TAIL.force(d, r, m))
+        h = np.zeros(n)
+        f = BRIDGE.force(d, r, m, h)
+        scalar = [BRIDGE.force(float(a), float(b), float(k), 0.0) for a, b, k in zip(d, r, m)]
+        assert [x for x, _ in scalar] == list(f) and [y for _, y in scalar] == list(h)
+
+
 def test_layout_and_kinds_of_argument():
     d, r, m = arrays(2 * N)
     with pytest.raises(ValueError, match="overlap must be C-contiguous"):

@@ -105,6 +105,82 @@ MEMBERS = {
 
 LAWS = list(MEMBERS)
 
+# The adhesive compositions, built as reference.cpp builds them from its `init` list.
+COMPOSITIONS = {
+    "hooke_reversible_adhesion": lambda i: c.hooke_reversible_adhesion(*i),
+    "hooke_irreversible_adhesion": lambda i: c.hooke_irreversible_adhesion(*i),
+    "hertz_sjkr": lambda i: c.hertz_sjkr(*i),
+    "hertz_sjkr2": lambda i: c.hertz_sjkr(*i, area="linear"),
+    "hooke_liquid_bridge": lambda i: c.hooke_liquid_bridge(
+        *i, model="willett", viscosity=1e-3, effective_radius=0.25, minimum_gap=1e-5),
+    "hertz_liquid_bridge": lambda i: c.hertz_liquid_bridge.from_radii(*i, model="rabinovich"),
+}
+STATEFUL_COMPOSITIONS = ("hooke_irreversible_adhesion", "hooke_liquid_bridge",
+                         "hertz_liquid_bridge")
+
+COMMON_MEMBERS = {
+    "stiffness": lambda l: l.stiffness,
+    "damping": lambda l: l.damping,
+    "adhesion": lambda l: l.adhesion,
+    "pull_off_force": lambda l: l.pull_off_force(),
+    "interaction_range": lambda l: l.interaction_range(),
+    "equilibrium_overlap": lambda l: l.equilibrium_overlap(),
+    "separation_work": lambda l: l.separation_work(1e-3),
+    "natural_velocity": lambda l: l.natural_velocity(M),
+    "with_damping_critical_velocity":
+        lambda l: c.critical_velocity(l.with_damping(2 * l.damping), M).value,
+}
+SJKR_MEMBERS = {
+    "effective_radius": lambda l: l.effective_radius,
+    "contact_area": lambda l: l.contact_area(1e-3),
+    "area_slope": lambda l: l.area_slope(),
+    "overlap_limit": lambda l: l.overlap_limit(),
+    "from_material": lambda l: (lambda f: [f.stiffness, f.damping, f.adhesion])(
+        c.hertz_sjkr.from_material(3e10, 1e5, 0.4, 0.6, 2e4, area=l.area)),
+}
+BRIDGE_MEMBERS = {
+    "capillary_force": lambda l: l.capillary_force(2e-4),
+    "capillary_force_contact": lambda l: l.capillary_force(0.0),
+    "reference_force": lambda l: l.reference_force(),
+    "rupture_distance": lambda l: l.rupture_distance(),
+    "immersion_depth": lambda l: l.immersion_depth(2e-4),
+    "gap_work": lambda l: l.gap_work(1e-4, 5e-4),
+}
+COMPOSITION_MEMBERS = {
+    "hooke_reversible_adhesion": {
+        **COMMON_MEMBERS,
+        "tail_stiffness": lambda l: l.tail_stiffness,
+        "tail_work": lambda l: l.tail_work(),
+    },
+    "hooke_irreversible_adhesion": {
+        **COMMON_MEMBERS,
+        "tail_stiffness": lambda l: l.tail_stiffness,
+        "separation_work_held_tail": lambda l: l.separation_work(-2e-4, 1.0),
+    },
+    "hertz_sjkr": {**COMMON_MEMBERS, **SJKR_MEMBERS},
+    "hertz_sjkr2": {**COMMON_MEMBERS, **SJKR_MEMBERS},
+    "hooke_liquid_bridge": {
+        **COMMON_MEMBERS, **BRIDGE_MEMBERS,
+        "from_radii": lambda l: (lambda f: [f.adhesion, f.radius, f.effective_radius,
+                                            f.separation_work(1e-3)])(
+            c.hooke_liquid_bridge.from_radii(2e5, 0.4, 0.6, 1e-8, 20, 0.2, 3, viscosity=1e-3,
+                                             minimum_gap=1e-5)),
+    },
+    "hertz_liquid_bridge": {
+        **COMMON_MEMBERS, **BRIDGE_MEMBERS,
+        "from_material": lambda l: (lambda f: [f.stiffness, f.damping, f.adhesion,
+                                               f.separation_work(0.0)])(
+            c.hertz_liquid_bridge.from_material(3e10, 0.4, 0.6, 1e-8, 20, 0.2, 2e4)),
+    },
+}
+
+
+def law_of(ref, name):
+    """A law or a composition of the reference, built from its `init` list."""
+    if name in COMPOSITIONS:
+        return COMPOSITIONS[name](ref["compositions"][name]["init"])
+    return make(name, ref["laws"][name]["init"])
+
 
 @pytest.mark.parametrize("name", LAWS)
 def test_analysis_members(ref, name):
@@ -145,12 +221,13 @@ def test_force_arrays_and_numbers(ref, name):
         assert close(law.elastic_force(float(d[i])), r["elastic_force"][i])
 
 
-@pytest.mark.parametrize("name", ["dmt_hooke_hysteretic", "jkr", "luding"])
+@pytest.mark.parametrize("name", ["dmt_hooke_hysteretic", "jkr", "luding"] +
+                         list(STATEFUL_COMPOSITIONS))
 def test_histories_along_a_path(ref, name):
     """The batch kernel with the caller's history array, step after step, against the scalar
     kernels of the C++ reference, contact by contact."""
     p = ref["paths"][name]
-    law = make(name, ref["laws"][name]["init"])
+    law = law_of(ref, name)
     n = 37
     d = np.array(p["overlap"]).reshape(8, n)
     rate = np.array(p["overlap_rate"]).reshape(8, n)
@@ -180,6 +257,123 @@ def test_collide_and_critical_velocity(ref, name):
     assert_close(o.contact_time, r["collide_contact_time"], "contact_time")
     assert_close(o.max_overlap, r["collide_max_overlap"], "max_overlap")
     assert_close(c.critical_velocity(law, M).value, r["critical_velocity"], "v_c")
+
+
+@pytest.mark.parametrize("name", list(COMPOSITIONS))
+def test_composition_members(ref, name):
+    r = ref["compositions"][name]
+    law = law_of(ref, name)
+    for member, call in COMPOSITION_MEMBERS[name].items():
+        assert_close(call(law), r[member], f"{name}.{member}")
+
+
+@pytest.mark.parametrize("name", list(COMPOSITIONS))
+def test_every_composition_reference_value_is_checked(ref, name):
+    r = ref["compositions"][name]
+    kernel_keys = {"init", "force", "elastic_force", "elastic_force_held", "engaged",
+                   "engaged_held", "touching_held", "collide_stuck", "collide_restitution",
+                   "collide_contact_time", "collide_max_overlap", "critical_velocity"}
+    assert set(r) - kernel_keys == set(COMPOSITION_MEMBERS[name])
+    assert set(ref["compositions"]) == set(COMPOSITIONS)
+
+
+@pytest.mark.parametrize("name", list(COMPOSITIONS))
+def test_composition_force_arrays_and_numbers(ref, name):
+    r = ref["compositions"][name]
+    law = law_of(ref, name)
+    inp = ref["inputs"]
+    d = np.array(inp["overlap"])
+    rate = np.array(inp["overlap_rate"])
+    mass = np.array(inp["effective_mass"])
+    stateless = name not in STATEFUL_COMPOSITIONS
+    history = None if stateless else np.zeros(len(d))
+    assert_close(law.force(d, rate, mass, history), r["force"], f"{name}.force(arrays)")
+    out = np.empty(len(d))
+    history = None if stateless else np.zeros(len(d))
+    assert law.force(d, rate, mass, history, out=out) is out
+    assert_close(out, r["force"], f"{name}.force(out=)")
+    assert_close(law.elastic_force(d), r["elastic_force"], f"{name}.elastic_force(array)")
+    held = None if stateless else np.ones(len(d))
+    assert_close(law.elastic_force(d, held), r["elastic_force_held"],
+                 f"{name}.elastic_force(array, held)")
+    for i in range(len(d)):
+        n = law.force(float(d[i]), float(rate[i]), float(mass[i]))
+        n = n if stateless else n[0]
+        assert close(n, r["force"][i]), f"{name}.force(number) {i}"
+        assert close(law.elastic_force(float(d[i])), r["elastic_force"][i])
+        h = None if stateless else 1.0
+        assert close(law.elastic_force(float(d[i]), h), r["elastic_force_held"][i])
+        assert law.engaged(float(d[i])) == bool(r["engaged"][i]), f"{name}.engaged {i}"
+        assert law.engaged(float(d[i]), h) == bool(r["engaged_held"][i])
+        assert law.touching(float(d[i]), h) == bool(r["touching_held"][i])
+
+
+@pytest.mark.parametrize("name", list(COMPOSITIONS))
+def test_composition_collide_and_critical_velocity(ref, name):
+    r = ref["compositions"][name]
+    law = law_of(ref, name)
+    o = c.collide(law, M, V)
+    assert o.stuck == r["collide_stuck"]
+    assert_close(o.restitution, r["collide_restitution"], "restitution")
+    assert_close(o.contact_time, r["collide_contact_time"], "contact_time")
+    assert_close(o.max_overlap, r["collide_max_overlap"], "max_overlap")
+    assert_close(c.critical_velocity(law, M).value, r["critical_velocity"], "v_c")
+
+
+def test_composition_restitution_map_and_damping_solve(ref):
+    r = ref["collision"]
+    law = law_of(ref, "hooke_irreversible_adhesion")
+    e, stuck = c.restitution_map(law, M, np.array(r["composition_map_speeds"]))
+    assert_close(e, r["composition_map_restitution"], "restitution_map")
+    assert [bool(s) for s in stuck] == [bool(s) for s in r["composition_map_stuck"]]
+    s = c.damping_for_restitution(c.hooke_reversible_adhesion(2e5, 100, 2e5), M, 1.0, 0.7)
+    assert s.ok
+    assert_close(s.damping, r["composition_damping_for_restitution"], "damping")
+    assert_close(s.restitution, r["composition_damping_for_restitution_e"], "e")
+
+
+def test_composition_parts_and_repr():
+    law = c.hooke_liquid_bridge(2e5, 1e-8, 20, 0.2, 0.5, 3, model="rabinovich")
+    assert isinstance(law.repulsive, c.jkr_hooke) and law.repulsive.adhesion == 0.0
+    assert law.repulsive.stiffness == 2e5 and law.model == "rabinovich"
+    again = eval("c." + repr(law))
+    assert repr(again) == repr(law) and again.adhesion == law.adhesion
+    for law in (c.hooke_reversible_adhesion(2e5, 100, 2e5, 3),
+                c.hertz_sjkr(1e7, 1e5, 0.4, 0.6, 2e3, area="linear"),
+                c.hertz_liquid_bridge(1e7, 1e-8, 20, 0.2, 0.48, 2e3)):
+        assert repr(eval("c." + repr(law))) == repr(law)
+    assert isinstance(c.hertz_sjkr(1e7, 1e5, 0.4, 0.6).repulsive, c.dmt_hertz)
+    assert c.hooke_irreversible_adhesion(2e5, 100, 2e5, 3).with_damping(7).damping == 7
+
+
+def test_composition_invalid_parameters():
+    with pytest.raises(c.InvalidParameter) as e:
+        c.hooke_reversible_adhesion(2e5, -1.0, 2e5)
+    assert e.value.field == "adhesion" and str(e.value).startswith("reversible_adhesion: ")
+    with pytest.raises(c.InvalidParameter, match="jkr_hooke: stiffness"):
+        c.hooke_irreversible_adhesion(0.0, 100, 2e5)
+    with pytest.raises(c.InvalidParameter, match=r"irreversible_adhesion: stiffness"):
+        c.hooke_irreversible_adhesion(2e5, 100, 0.0)
+    with pytest.raises(c.InvalidParameter, match="sjkr_cohesion: radius_i"):
+        c.hertz_sjkr(1e7, 1e5, 0.0, 0.6)
+    with pytest.raises(c.InvalidParameter, match="sjkr_cohesion: radius_j"):
+        c.hertz_sjkr.from_material(3e10, 1e5, 0.4, -1.0)
+    with pytest.raises(c.InvalidParameter, match="dmt_hertz: damping"):
+        c.hertz_sjkr(1e7, 1e5, 0.4, 0.6, -1.0)
+    with pytest.raises(c.InvalidParameter) as e:
+        c.hooke_liquid_bridge(1e5, 1e-3, 1.0, 2.0, 1.0)
+    assert str(e.value) == ("liquid_bridge: contact_angle = 2 is invalid: must be in [0, pi/2] "
+                            "radians (a wetting liquid)")
+    with pytest.raises(c.InvalidParameter, match="liquid_bridge: minimum_gap"):
+        c.hertz_liquid_bridge(1e7, 1e-8, 20, 0.2, 0.5, viscosity=1e-3, effective_radius=0.25)
+    with pytest.raises(c.InvalidParameter, match="liquid_bridge: radius_j"):
+        c.hooke_liquid_bridge.from_radii(2e5, 0.4, 0.0, 1e-8, 20, 0.2)
+    with pytest.raises(ValueError, match="model"):
+        c.hooke_liquid_bridge(2e5, 1e-8, 20, 0.2, 0.5, model="kelvin")
+    with pytest.raises(ValueError, match="area"):
+        c.hertz_sjkr(1e7, 1e5, 0.4, 0.6, area="disc")
+    with pytest.raises(TypeError, match="this law has no history"):
+        c.hertz_sjkr(1e7, 1e5, 0.4, 0.6).separation_work(1e-3, 1.0)
 
 
 def test_restitution_map_and_damping_solve(ref):
@@ -270,6 +464,15 @@ def test_invalid_parameter_is_a_value_error_with_field_value_rule():
         c.cohesion_number(1.0, -5.0, 1.0)
     with pytest.raises(ValueError, match="detachment"):
         c.jkr(1e6, 1.0, 1.0, detachment="sometimes")
+
+
+def test_composition_docstrings_with_units():
+    for name in COMPOSITIONS:
+        cls = c.hertz_sjkr if name == "hertz_sjkr2" else getattr(c, name)
+        assert "[N/m" in cls.__doc__ and "[m/s]" in cls.force.__doc__, name
+    assert "[m^3]" in c.hooke_liquid_bridge.__doc__
+    assert "[rad]" in c.hertz_liquid_bridge.__init__.__doc__
+    assert "[J/m^3]" in c.hertz_sjkr.__doc__ and "[1/s]" in c.hooke_reversible_adhesion.__doc__
 
 
 def test_docstrings_with_units():
