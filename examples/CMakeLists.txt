@@ -9,6 +9,8 @@
 # oblique_collision a full contact: normal, tangential and rolling parts (Eigen)
 # mini_dem/         a small DEM host: a 2D/3D cohesive layer on a rough incline (Eigen;
 #                   docs/embedding.md), with its own smoke test
+# paper/            the effective-adhesion study in the mini_dem host (docs/paper.md), with a
+#                   smoke test of its quick mode
 add_executable(laws_table laws_table.cpp)
 target_link_libraries(laws_table PRIVATE cohesive::cohesive cohesive_warnings)
 
@@ -30,6 +32,8 @@ if(COHESIVE_WITH_EIGEN)
   endif()
   # mini_dem: a small DEM host (2D/3D cohesive incline) and its smoke test (docs/embedding.md)
   add_subdirectory(mini_dem)
+  # paper: does N_c^eff collapse the flows? The study of docs/paper.md, on the mini_dem host
+  add_subdirectory(paper)
 else()
   message(STATUS "cohesive: Eigen not found; examples flow_analysis, oblique_collision skipped")
 endif()
