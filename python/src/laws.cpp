@@ -15,6 +15,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "laws.hpp"
 #include "kernels.hpp"
 
 namespace cohesive_python {
@@ -39,22 +40,7 @@ struct history_scalar<cohesive::luding_history<double>> {
 
 namespace {
 
-using jkr_hooke = cohesive::jkr_hooke<double>;
-using dmt_hertz = cohesive::dmt_hertz<double>;
-using hysteretic = cohesive::dmt_hooke_hysteretic<double>;
-using jkr_law = cohesive::jkr<double>;
-using luding = cohesive::luding<double>;
 
-cohesive::surface_energy<double> energy_from(const std::string& function,
-                                             const std::optional<double>& gamma,
-                                             const std::optional<double>& work_of_adhesion) {
-  if (gamma.has_value() == work_of_adhesion.has_value())
-    throw py::type_error(function +
-                         ": give exactly one of gamma (the energy of ONE surface, J/m^2) and "
-                         "work_of_adhesion (w = 2 gamma, J/m^2)");
-  return gamma ? cohesive::surface_energy<double>::per_surface(*gamma)
-               : cohesive::surface_energy<double>::from_work_of_adhesion(*work_of_adhesion);
-}
 
 // Members common to the laws with a particle-mass analysis.
 template <class Law, class Class>
