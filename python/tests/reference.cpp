@@ -190,6 +190,22 @@ void collision_members(json& j, const Law& law) {
 
 // The stateful laws along a path: 8 steps, each contact at amplitude a_i times the profile.
 constexpr double default_profile[8] = {0.2, 0.6, 1.0, 0.7, 0.3, 0.5, 1.2, -0.1};
+/// The restitution (0 where the pair sticks) and the sticking flag at each speed, as lists
+/// PREFIX speeds, PREFIX restitution, PREFIX stuck: one collide per speed.
+template <class Law>
+void restitution_map(json& j, const std::string& prefix, const Law& law, double mass,
+                     const std::vector<double>& speeds) {
+  std::vector<double> e, stuck;
+  for (double v : speeds) {
+    const collision_outcome o = collide(law, mass, v);
+    e.push_back(o.stuck ? 0.0 : o.restitution);
+    stuck.push_back(o.stuck ? 1.0 : 0.0);
+  }
+  j.list((prefix + "speeds").c_str(), speeds);
+  j.list((prefix + "restitution").c_str(), e);
+  j.list((prefix + "stuck").c_str(), stuck);
+}
+
 template <class Law>
 void path(json& j, const char* name, const Law& law,
           const double (&profile)[8] = default_profile) {
@@ -538,15 +554,7 @@ int main() {
 
   j.open("collision");
   {
-    std::vector<double> speeds = {0.02, 0.05, 0.2, 1.0, 3.0}, e, stuck;
-    for (double v : speeds) {
-      const collision_outcome o = collide(jh, m_one, v);
-      e.push_back(o.stuck ? 0.0 : o.restitution);
-      stuck.push_back(o.stuck ? 1.0 : 0.0);
-    }
-    j.list("map_speeds", speeds);
-    j.list("map_restitution", e);
-    j.list("map_stuck", stuck);
+    restitution_map(j, "map_", jh, m_one, {0.02, 0.05, 0.2, 1.0, 3.0});
     const restitution_search_result r = damping_for_restitution(
         [](double x) { return dh_t(1e6, 100, x); }, m_one, 1.0, 0.7);
     j.num("damping_for_restitution", r.damping);
@@ -556,17 +564,7 @@ int main() {
         [](double x) { return rev_t(rev_t::params{{2e5, 0, x}, {100, 2e5}}); }, m_one, 1.0, 0.7);
     j.num("composition_damping_for_restitution", rc.damping);
     j.num("composition_damping_for_restitution_e", rc.restitution);
-    {
-      std::vector<double> at = {0.1, 0.3, 0.6, 1.0}, e_at, stuck_at;
-      for (double v : at) {
-        const collision_outcome o = collide(irr, m_one, v);
-        e_at.push_back(o.stuck ? 0.0 : o.restitution);
-        stuck_at.push_back(o.stuck ? 1.0 : 0.0);
-      }
-      j.list("composition_map_speeds", at);
-      j.list("composition_map_restitution", e_at);
-      j.list("composition_map_stuck", stuck_at);
-    }
+    restitution_map(j, "composition_map_", irr, m_one, {0.1, 0.3, 0.6, 1.0});
   }
   j.close();
 

@@ -41,30 +41,12 @@ def test_mismatched_lengths_are_a_value_error(which):
         LAW.force(*a)
 
 
-def test_history_and_out_are_checked():
-    d, r, m = arrays()
-    with pytest.raises(TypeError, match="history is required"):
-        HYST.force(d, r, m)
-    with pytest.raises(ValueError, match="history has 9 elements"):
-        HYST.force(d, r, m, np.zeros(N - 1))
-    with pytest.raises(TypeError, match="history must have dtype float64"):
-        HYST.force(d, r, m, np.zeros(N, dtype=np.float32))
-    ro = np.zeros(N)
-    ro.flags.writeable = False
-    with pytest.raises(ValueError, match="history must be writable"):
-        HYST.force(d, r, m, ro)
-    with pytest.raises(ValueError, match="out has 3 elements"):
-        LAW.force(d, r, m, out=np.zeros(3))
-    with pytest.raises(TypeError, match="this law has no history"):
-        LAW.force(d, r, m, np.zeros(N))
-
-
 BRIDGE = c.hooke_liquid_bridge(2e5, 1e-8, 20, 0.2, 0.5, 3)
 TAIL = c.hooke_reversible_adhesion(2e5, 100, 2e5, 3)
 
 
-@pytest.mark.parametrize("law", [BRIDGE, c.hooke_irreversible_adhesion(2e5, 100, 2e5, 3)])
-def test_composition_history_is_checked(law):
+@pytest.mark.parametrize("law", [HYST, BRIDGE, c.hooke_irreversible_adhesion(2e5, 100, 2e5, 3)])
+def test_history_and_out_are_checked(law):
     d, r, m = arrays()
     name = type(law).__name__
     with pytest.raises(TypeError, match=f"{name}.force: history is required"):
@@ -87,6 +69,14 @@ def test_composition_history_is_checked(law):
         law.force(d, r, m, np.zeros(N), out=out)
     # a read-only history is fine where it is only read
     assert law.elastic_force(d, ro).shape == (N,)
+
+
+def test_out_and_a_stateless_law_are_checked():
+    d, r, m = arrays()
+    with pytest.raises(ValueError, match="out has 3 elements"):
+        LAW.force(d, r, m, out=np.zeros(3))
+    with pytest.raises(TypeError, match="this law has no history"):
+        LAW.force(d, r, m, np.zeros(N))
 
 
 def test_stateless_composition_rejects_a_history_and_bad_arrays():

@@ -198,15 +198,13 @@ def test_every_reference_value_is_checked(ref, name):
     assert set(r) - kernel_keys == set(MEMBERS[name])
 
 
-@pytest.mark.parametrize("name", LAWS)
-def test_force_arrays_and_numbers(ref, name):
-    r = ref["laws"][name]
-    law = make(name, r["init"])
+def check_kernels(ref, r, law, name, stateless):
+    """force and elastic_force of `law` on the reference inputs, as arrays (with and without
+    out=) and number by number, against the C++ values r["force"], r["elastic_force"]."""
     inp = ref["inputs"]
     d = np.array(inp["overlap"])
     rate = np.array(inp["overlap_rate"])
     mass = np.array(inp["effective_mass"])
-    stateless = name in ("jkr_hooke", "dmt_hertz")
     history = None if stateless else np.zeros(len(d))
     assert_close(law.force(d, rate, mass, history), r["force"], f"{name}.force(arrays)")
     out = np.empty(len(d))
@@ -219,6 +217,13 @@ def test_force_arrays_and_numbers(ref, name):
         n = n if stateless else n[0]
         assert close(n, r["force"][i]), f"{name}.force(number) {i}"
         assert close(law.elastic_force(float(d[i])), r["elastic_force"][i])
+    return d
+
+
+@pytest.mark.parametrize("name", LAWS)
+def test_force_arrays_and_numbers(ref, name):
+    r = ref["laws"][name]
+    check_kernels(ref, r, make(name, r["init"]), name, name in ("jkr_hooke", "dmt_hertz"))
 
 
 @pytest.mark.parametrize("name", ["dmt_hooke_hysteretic", "jkr", "luding"] +
@@ -281,26 +286,12 @@ def test_every_composition_reference_value_is_checked(ref, name):
 def test_composition_force_arrays_and_numbers(ref, name):
     r = ref["compositions"][name]
     law = law_of(ref, name)
-    inp = ref["inputs"]
-    d = np.array(inp["overlap"])
-    rate = np.array(inp["overlap_rate"])
-    mass = np.array(inp["effective_mass"])
     stateless = name not in STATEFUL_COMPOSITIONS
-    history = None if stateless else np.zeros(len(d))
-    assert_close(law.force(d, rate, mass, history), r["force"], f"{name}.force(arrays)")
-    out = np.empty(len(d))
-    history = None if stateless else np.zeros(len(d))
-    assert law.force(d, rate, mass, history, out=out) is out
-    assert_close(out, r["force"], f"{name}.force(out=)")
-    assert_close(law.elastic_force(d), r["elastic_force"], f"{name}.elastic_force(array)")
+    d = check_kernels(ref, r, law, name, stateless)
     held = None if stateless else np.ones(len(d))
     assert_close(law.elastic_force(d, held), r["elastic_force_held"],
                  f"{name}.elastic_force(array, held)")
     for i in range(len(d)):
-        n = law.force(float(d[i]), float(rate[i]), float(mass[i]))
-        n = n if stateless else n[0]
-        assert close(n, r["force"][i]), f"{name}.force(number) {i}"
-        assert close(law.elastic_force(float(d[i])), r["elastic_force"][i])
         h = None if stateless else 1.0
         assert close(law.elastic_force(float(d[i]), h), r["elastic_force_held"][i])
         assert law.engaged(float(d[i])) == bool(r["engaged"][i]), f"{name}.engaged {i}"
